@@ -1,8 +1,11 @@
-"""Depth profile, Belanger ratio and jump toe on synthetic particle sets."""
+"""Depth profile, momentum function, Belanger ratio, jump toe and toe speed on synthetic data."""
 import numpy as np
+import pandas as pd
 import pytest
 
-from scoursph.post.depth import belanger_ratio, depth_profile, jump_toe
+from scoursph.post.depth import (belanger_ratio, depth_profile, jump_toe,
+                                 momentum_function_profile)
+from scoursph.post.sequent import toe_speed
 
 
 def test_belanger_ratio_hand_values():
@@ -24,3 +27,25 @@ def test_depth_profile_of_a_step_recovers_depths_and_toe():
     assert depth[centres > 0.5] == pytest.approx(0.1)
     assert velocity[0] == pytest.approx(2.0)
     assert jump_toe(centres, depth, 0.03, 0.1) == pytest.approx(0.525)   # first bin past 0.5
+
+
+def test_momentum_function_of_a_hydrostatic_column_is_g_h_squared_over_two_plus_u_squared_h():
+    # n lattice rows of spacing dx, p = rho g (H - z) at the centres: sum (p/rho) dx = g H^2 / 2
+    # exactly for H = n dx (midpoint rule of a linear integrand)
+    dx, n, rho0, g, speed = 0.01, 12, 1000.0, 9.81, 0.7
+    xs = (np.arange(20) + 0.5) * dx
+    zs = (np.arange(n) + 0.5) * dx
+    x, z = (a.ravel() for a in np.meshgrid(xs, zs))
+    p = rho0 * g * (n * dx - z)
+    rho = np.full_like(x, rho0)
+    pressure, velocity = momentum_function_profile(x, np.full_like(x, speed), p, rho,
+                                                   rho * dx * dx, np.arange(0, 0.201, 0.05))
+    assert pressure == pytest.approx(g * (n * dx) ** 2 / 2, rel=1e-12)
+    assert velocity == pytest.approx(speed**2 * n * dx, rel=1e-12)
+
+
+def test_toe_speed_is_the_slope_of_a_moving_toe():
+    t = np.arange(0.0, 3.0, 0.01)
+    log = pd.DataFrame({"t": t, "toe_m": 0.4 - 0.05 * t})
+    assert toe_speed(log, 1.5, 1.0) == pytest.approx(-0.05, rel=1e-9)
+    assert np.isnan(toe_speed(log, 10.0, 1.0))            # no samples near t = 10 s

@@ -1,38 +1,52 @@
 """Classic hydraulic jump: sequent depth ratio against the Belanger equation (issue 4).
 
 Scene config/scenes/hydraulic_jump.yaml: inflow h1 = 0.03 m at Fr1 = 3.5, free-slip bed (the
-Belanger momentum balance has no bed shear), k-epsilon turbulence, an outflow buffer whose
-tailgate holds the toe at x = 0.4 m. The outlet depth is therefore not imposed: it is the depth
-the SPH momentum balance needs to hold the jump. The reference is independent of the run:
-h2 / h1 = (sqrt(1 + 8 Fr1^2) - 1) / 2 with h1 and Fr1 measured upstream of the toe.
+Belanger momentum balance has no bed shear), k-epsilon turbulence, an outflow buffer at
+x = 2.0 m whose tailgate holds the toe near x = 0.4 m. The outlet depth is therefore not
+imposed: it is the depth the SPH momentum balance needs to hold the jump. The reference is
+independent of the run: h2 / h1 = (sqrt(1 + 8 Fr1^2) - 1) / 2 with h1, U1 measured upstream of
+the toe and h2 past the roller, clear of the outlet (scoursph.post.sequent). The toe is not at
+rest (the tailgate's control loop is slow), so Belanger is evaluated in the jump's frame,
+Fr1' = (U1 - c) / sqrt(g h1) with c the toe speed; the fixed-frame ratio is printed beside it.
 Tolerance 5 % (issue 4) on the median over the snapshots after the start-up (t >= 4 s).
 
-Measured at dx = 5 mm (issue note, 8 s run): stable; the toe stays between 0.20 and 0.52 m
-(median 0.31 m after 4 s), but the tailgate has to lower the outlet to 0.111-0.121 m (Belanger:
-0.134 m) and the measured / Belanger ratio after 4 s has median 0.93 (0.82-1.10 per
-snapshot), so the 5 % target is not met. The downstream momentum function is about 9 % below
-the upstream one: momentum is lost between the sections. Not the cause, measured: projecting
-the wall pair force on the wall normal, and a free-slip bed that takes no viscous shear (the
-outlet depth was within 2 % of this run's at t = 3.4-3.8 s in both). At dx = 10 mm the median
-ratio is 0.87: the deficit halves with dx (first order), which points at a boundary
-discretisation error; dx = 2.5 mm (about 3.5 h on 2 cores) has not been run.
+Diagnosis behind this layout (issue-4 note): in the 1.4 m domain at dx = 5 mm the momentum
+function int (p/rho + u^2) dz was conserved to 1-3 % from the inflow through the roller, and
+fell by 9 % over the last 0.4 m before the outlet, where the old downstream window sat.
 
-Marked slow (about 15-25 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
+Marked slow (about 45 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
 """
 import numpy as np
 import pytest
 
 from scoursph.figures.hydraulic_jump import plot_hydraulic_jump
 from scoursph.io import read_log, read_snapshot, snapshot_count
-from scoursph.post.depth import belanger_ratio, depth_profile, jump_toe
+from scoursph.post.depth import depth_profile, momentum_function_profile
+from scoursph.post.sequent import sequent_depth_table
 from scoursph.run import run_scene
 from scoursph.scene import load_scene
 
 from ..conftest import SCENES
 
-G = 9.81
-H1, H2_BELANGER = 0.03, 0.1342        # config/scenes/hydraulic_jump.yaml (Fr1 = 3.5)
-END_TIME, START_UP = 8.0, 4.0         # [s]
+H1, H2_BELANGER, OUTLET_X = 0.03, 0.1342, 2.0   # config/scenes/hydraulic_jump.yaml (Fr1 = 3.5)
+END_TIME, START_UP = 10.0, 4.0                  # [s]
+
+
+def mean_profiles(run, start_up, bins):
+    """Time means over t >= start_up of the depth [m] and the momentum function [m^3/s^2]."""
+    depths, momenta = [], []
+    for index in range(snapshot_count(run)):
+        ds = read_snapshot(run, index)
+        if ds.attrs["time"] < start_up:
+            continue
+        w = ds.kind.values == 0
+        x, z, u = ds.x.values[w], ds.z.values[w], ds.u.values[w]
+        centres, depth, _ = depth_profile(x, z, u, bins, 0.0, ds.dx)
+        pressure, velocity = momentum_function_profile(x, u, ds.p.values[w], ds.rho.values[w],
+                                                       ds.mass.values[w], bins)
+        depths.append(depth)
+        momenta.append(pressure + velocity)
+    return centres, np.nanmean(depths, axis=0), np.mean(momenta, axis=0)
 
 
 @pytest.mark.slow
@@ -41,34 +55,23 @@ def test_sequent_depths_follow_belanger_and_the_toe_stays_inside(tmp_path, verif
                                                        "output.interval=0.25"])
     summary = run_scene(scene, tmp_path, progress=False)
     assert summary.status == "complete", summary.message
-    bins = np.arange(0.0, 1.401, 0.05)
-    ratios, profiles = [], []
-    for index in range(snapshot_count(tmp_path)):
-        ds = read_snapshot(tmp_path, index)
-        water = ds.kind.values == 0
-        centres, depth, velocity = depth_profile(ds.x.values[water], ds.z.values[water],
-                                                 ds.u.values[water], bins, 0.0, ds.dx)
-        toe = jump_toe(centres, depth, H1, H2_BELANGER)
-        if ds.attrs["time"] < START_UP or not np.isfinite(toe):
-            continue
-        profiles.append(depth)
-        upstream = (centres > 0.05) & (centres < toe - 0.1)
-        downstream = (centres > toe + 6 * H2_BELANGER) & (centres < 1.38)   # outlet at 1.4 m
-        h1, u1 = np.nanmean(depth[upstream]), np.nanmean(velocity[upstream])
-        h2 = np.nanmean(depth[downstream])
-        ratios.append((h2 / h1) / belanger_ratio(u1 / np.sqrt(G * h1)))
+    table = sequent_depth_table(tmp_path, H1, H2_BELANGER, OUTLET_X, START_UP)
     log = read_log(tmp_path)
     toes = log["toe_m"].to_numpy()
     late = log["t"].to_numpy() >= START_UP
+    centres, depth, momentum = mean_profiles(tmp_path, START_UP, np.arange(0, OUTLET_X + 1e-9, 0.05))
     print(f"toe [m]: min {np.nanmin(toes):.3f}, max {np.nanmax(toes):.3f}; after {START_UP} s: "
-          f"median {np.nanmedian(toes[late]):.3f}, range {np.nanmin(toes[late]):.3f}-"
-          f"{np.nanmax(toes[late]):.3f}")
+          f"median {np.nanmedian(toes[late]):.3f}; toe speed median "
+          f"{table.toe_speed_m_s.median():+.3f} m/s")
     print(f"outlet depth after {START_UP} s [m]: median {log['outlet_depth_m'][late].median():.4f}"
           f" (Belanger h2 for the inflow Fr1: {H2_BELANGER})")
-    print("measured / Belanger sequent ratio per snapshot:", np.round(ratios, 3).tolist())
-    plot_hydraulic_jump(log, centres, np.nanmean(profiles, axis=0), H1, H2_BELANGER, START_UP,
+    print("time-mean momentum function [m^3/s^2] every 0.2 m:", np.round(momentum[::4], 4).tolist())
+    print(table.round(4).to_string())
+    print(f"measured / Belanger, median: jump frame {table.ratio_jump_frame.median():.3f}, "
+          f"fixed frame {table.ratio_fixed_frame.median():.3f} ({len(table)} snapshots)")
+    plot_hydraulic_jump(log, centres, depth, H1, H2_BELANGER, START_UP,
                         verification_dir / "hydraulic_jump_toe_and_depth.png",
                         "hydraulic_jump", f"tests (slow, {END_TIME:g} s)")
-    assert np.all((toes[np.isfinite(toes)] > 0.0) & (toes[np.isfinite(toes)] < 1.4))  # inside
-    assert len(ratios) >= 10
-    assert abs(np.median(ratios) - 1.0) < 0.05                     # issue 4: within 5 %
+    assert np.all((toes[np.isfinite(toes)] > 0.0) & (toes[np.isfinite(toes)] < OUTLET_X))
+    assert len(table) >= 10
+    assert abs(table.ratio_jump_frame.median() - 1.0) < 0.05        # issue 4: within 5 %

@@ -2,7 +2,10 @@
 
 The depth at x is the top of the water column in a bin of width ``bin_width`` (highest water
 particle centre + dx/2) minus the bed elevation; the depth-averaged velocity is the mean u of
-the water particles in the bin. Units: m, m/s.
+the water particles in the bin. The momentum function per unit width and density,
+M(x) = int (p/rho + u^2) dz [m^3/s^2], is summed over the particles of a bin (area m/rho each);
+between two sections of a jump on a frictionless horizontal bed it is conserved (Belanger).
+Units: m, m/s, m^3/s^2.
 """
 import numpy as np
 
@@ -22,6 +25,19 @@ def depth_profile(x, z, u, bins, bed: float, dx: float):
     depth = np.where(filled, top + 0.5 * dx - bed, np.nan)
     velocity = np.where(filled, total_u / np.maximum(count, 1), np.nan)
     return 0.5 * (bins[:-1] + bins[1:]), depth, velocity
+
+
+def momentum_function_profile(x, u, p, rho, mass, bins):
+    """M(x) = sum over the bin's particles of (p/rho + u^2) m/rho, divided by the bin width
+    [m^3/s^2]; returns (pressure part, velocity part), zero where a bin holds no water."""
+    index = np.digitize(x, bins) - 1
+    nbin = len(bins) - 1
+    inside = (index >= 0) & (index < nbin)
+    area = mass[inside] / rho[inside]
+    width = np.diff(bins)
+    pressure = np.bincount(index[inside], weights=p[inside] / rho[inside] * area, minlength=nbin)
+    velocity = np.bincount(index[inside], weights=u[inside] ** 2 * area, minlength=nbin)
+    return pressure / width, velocity / width
 
 
 def belanger_ratio(froude: float) -> float:
