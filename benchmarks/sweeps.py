@@ -60,7 +60,8 @@ def main():
             int(count.sum())),
         "forces (continuity, momentum, XSPH)": (lambda: forces.force_sweep(
             n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p,
-            s.mass, m.volume, m.p_over_rho2, s.rho_ref, s.nu, s.kind, KIND_WALL, m.neighbours, m.count, h, m.period_x,
+            s.mass, m.volume, m.p_over_rho2, m.density_excess, m.fluid_flag, s.rho_ref, s.nu,
+            m.neighbours, m.count, h, m.period_x,
             s.m11, s.m12, s.m21, s.m22, m.stress_divergence, m.walls_only_push, s.txx, s.txz,
             s.tzz, *m.gravity, c, m.diffusion_coef, m.numerics["artificial_viscosity"],
             m.numerics["xsph"], m.contact_radius, m.contact_coef, s.ax, s.az, s.drho, s.xsph_u, s.xsph_w), int(count[~wall].sum())),

@@ -58,7 +58,7 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     dk, deps = np.zeros(n), np.zeros(n)
     kind = np.zeros(n, dtype=np.int8)
     turbulence_sweep(n, x, z, np.full(n, dx * dx), k, np.full(n, 1e-12), np.full(n, nu), kind,
-                     0, 1, nb, cnt, h, dx, length, ones, zeros, zeros, ones, zeros, zeros, zeros,
+                     0, ones, nb, cnt, h, dx, length, ones, zeros, zeros, ones, zeros, zeros, zeros,
                      zeros, 0.09, 1.0, 1.3, 1.44, 1.92, False, dk, deps, np.zeros(n))
     interior = (z > 3 * dx) & (z < 9 * dx)       # full kernel support in z
     expected = -nu * (2 * np.pi / length) ** 2 * (k - 1.0)

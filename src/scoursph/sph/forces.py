@@ -60,24 +60,30 @@ CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacin
 
 @njit(parallel=True, cache=True, fastmath=True)
 def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass, volume,
-                p_over_rho2, rho_ref, nu, kind, wall_kind, neighbours, count, h, period_x,
-                m11, m12, m21, m22, stress_divergence, walls_only_push, txx, txz, tzz, gravity_x, gravity_z,
-                sound_speed, diffusion_coef, alpha, xsph_coef, contact_radius, contact_coef,
-                ax, az, drho, xsph_u, xsph_w):
+                p_over_rho2, density_excess, fluid_flag, rho_ref, nu, neighbours, count, h,
+                period_x, m11, m12, m21, m22, stress_divergence, walls_only_push, txx, txz, tzz,
+                gravity_x, gravity_z, sound_speed, diffusion_coef, alpha, xsph_coef,
+                contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
     """Rates of change for all non-wall particles among 0..n-1 (paper's method).
 
     diffusion_coef = delta h c [m^2/s]; alpha: Monaghan artificial viscosity (0 in the
     paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
     [m^2/s^2] of the wall contact force. Writes a [m/s^2],
-    D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume = m / rho [m^2] and
-    p_over_rho2 = p / rho^2 [m^3/(kg s^2) * m^2] are precomputed per particle (``pair_inputs``).
+    D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume, p_over_rho2,
+    density_excess and fluid_flag are precomputed per particle (``pair_inputs``).
+
+    The pair loop has no data-dependent branch (wall pairs select their terms arithmetically
+    with fluid_flag, the contact force with a radius that makes it exactly zero beyond r0), so
+    that the compiler vectorises it with gathers; a branch on an int8 kind[j] stopped that
+    (measured: 1.3x on one thread, benchmarks/sweeps.py).
     """
     eps2 = 0.01 * h * h
     support2 = 4.0 * h * h
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
+    viscosity_scale = alpha * sound_speed * h
     for i in prange(n):
-        if kind[i] == wall_kind:
+        if fluid_flag[i] == 0.0:
             ax[i] = 0.0
             az[i] = 0.0
             drho[i] = 0.0
@@ -89,7 +95,7 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
         w_i = w[i]
         rho_i = rho[i]
         nu_i = nu[i]
-        excess_i = rho_i - rho_ref[i]
+        excess_i = density_excess[i]
         a11 = m11[i]
         a12 = m12[i]
         a21 = m21[i]
@@ -115,41 +121,42 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
             cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
             mass_j = mass[j]
             volume_j = volume[j]
+            rho_j = rho[j]
+            fluid_j = fluid_flag[j]
             du = u_i - u_mirror[j]
             dw = w_i - w_mirror[j]
+            inv_r2 = 1.0 / (r2 + eps2)
+            inv_rho_mean = 2.0 / (rho_i + rho_j)
             rate += mass_j * (du * cgx + dw * cgz)
-            wall_j = kind[j] == wall_kind
-            if wall_j:
-                pressure = mass_j * (wall_side_i + p_over_rho2[j])
-                if r2 < contact2:
-                    ratio4 = (contact2 / r2) ** 2
-                    push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) / r2
-                    acc_x += push * dx
-                    acc_z += push * dz
-            else:
-                pressure = mass_j * (p_over_rho2_i + p_over_rho2[j])
-            if alpha > 0.0:
-                approach = du * dx + dw * dz
-                if approach < 0.0:
-                    mu = h * approach / (r2 + eps2)
-                    pressure -= mass_j * alpha * sound_speed * mu / (0.5 * (rho_i + rho[j]))
+            # pressure (Monaghan) and artificial viscosity; a wall pair sees wall_side_i
+            own = p_over_rho2_i + (1.0 - fluid_j) * (wall_side_i - p_over_rho2_i)
+            approach = min(du * dx + dw * dz, 0.0)
+            pressure = mass_j * (own + p_over_rho2[j]
+                                 - viscosity_scale * approach * inv_r2 * inv_rho_mean)
             acc_x -= pressure * gx
             acc_z -= pressure * gz
+            # wall contact: r_c = r where it acts, r0 elsewhere (there the bracket is 0)
+            r2_contact = r2 if (fluid_j == 0.0 and r2 < contact2) else contact2
+            inv_contact = 1.0 / r2_contact
+            ratio4 = (contact2 * inv_contact) ** 2
+            push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) * inv_contact
+            acc_x += push * dx
+            acc_z += push * dz
             if stress_divergence:
                 acc_x += volume_j * ((txx[j] - txx[i]) * cgx + (txz[j] - txz[i]) * cgz)
                 acc_z += volume_j * ((txz[j] - txz[i]) * cgx + (tzz[j] - tzz[i]) * cgz)
             else:
-                laplacian = volume_j * (nu_i + nu[j]) * (dx * cgx + dz * cgz) / (r2 + eps2)
+                laplacian = volume_j * (nu_i + nu[j]) * (dx * cgx + dz * cgz) * inv_r2
                 acc_x += laplacian * (u_i - u_grad[j])
                 acc_z += laplacian * (w_i - w_grad[j])
-            if not wall_j:
-                hydrostatic = -hydrostatic_i * (gravity_x * dx + gravity_z * dz)
-                excess = (rho[j] - rho_ref[j]) - excess_i     # (p_j - p_i) / c^2
-                rate += (diffusion_coef * 2.0 * (excess - hydrostatic)
-                         * (-f * r2) / (r2 + eps2) * volume_j)
-                weight = mass_j / (0.5 * (rho_i + rho[j])) * wendland_c2(r, h)
-                smooth_u -= du * weight       # (u_j - u_i) W: u_mirror = u for fluid j
-                smooth_w -= dw * weight
+            # density diffusion and XSPH, fluid neighbours only
+            hydrostatic = -hydrostatic_i * (gravity_x * dx + gravity_z * dz)
+            excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
+            rate += fluid_j * (diffusion_coef * 2.0 * (excess - hydrostatic)
+                               * (-f * r2) * inv_r2 * volume_j)
+            weight = fluid_j * mass_j * inv_rho_mean * wendland_c2(r, h)
+            smooth_u -= du * weight       # (u_j - u_i) W: u_mirror = u for fluid j
+            smooth_w -= dw * weight
         ax[i] = acc_x + gravity_x
         az[i] = acc_z + gravity_z
         drho[i] = rate
@@ -158,11 +165,16 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
 
 
 @njit(parallel=True, cache=True)
-def pair_inputs(n, mass, rho, p, volume, p_over_rho2):
-    """Per-particle V = m / rho [m^2] and p / rho^2, read by the pair sweeps."""
+def pair_inputs(n, mass, rho, p, rho_ref, kind, wall_kind, volume, p_over_rho2,
+                density_excess, fluid_flag):
+    """Per-particle values read by the pair sweeps: V = m / rho [m^2], p / rho^2
+    [m^5/(kg s^2)], the density excess rho - rho_0 [kg/m^3] and fluid_flag (0.0 for a wall
+    particle, 1.0 otherwise: a float, so that the force loop selects without branching)."""
     for i in prange(n):
         volume[i] = mass[i] / rho[i]
         p_over_rho2[i] = p[i] / (rho[i] * rho[i])
+        density_excess[i] = rho[i] - rho_ref[i]
+        fluid_flag[i] = 0.0 if kind[i] == wall_kind else 1.0
 
 
 @njit(parallel=True, cache=True)

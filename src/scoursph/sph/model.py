@@ -97,6 +97,8 @@ class Model:
         self.builds = 0
         self.volume = np.zeros(capacity)
         self.p_over_rho2 = np.zeros(capacity)
+        self.density_excess = np.zeros(capacity)
+        self.fluid_flag = np.zeros(capacity)
         self.slip_sign = -1.0 if self.numerics["wall_slip"] == "no_slip" else 1.0
         self.diffusion_coef = self.numerics["density_diffusion"] * self.h * self.sound_speed
         self.stress_divergence = self.numerics["viscous_operator"] == "stress_divergence"
@@ -151,7 +153,8 @@ class Model:
                          self.neighbours, self.count, h, self.period_x, *self.gravity, c,
                          self.slip_sign, self.walls_only_push, s.u_grad, s.w_grad,
                          s.u_mirror, s.w_mirror)
-        forces.pair_inputs(n, s.mass, s.rho, s.p, self.volume, self.p_over_rho2)
+        forces.pair_inputs(n, s.mass, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, self.volume,
+                           self.p_over_rho2, self.density_excess, self.fluid_flag)
         if self.needs_geometry:
             geometry_sweep(n, s.x, s.z, self.volume, s.u_grad, s.w_grad, self.neighbours,
                            self.count, h, self.period_x, self.min_determinant,
@@ -164,8 +167,8 @@ class Model:
         if self.stress_divergence:
             forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
         forces.force_sweep(n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror,
-                           s.rho, s.p, s.mass, self.volume, self.p_over_rho2, s.rho_ref,
-                           s.nu, s.kind, KIND_WALL,
+                           s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
+                           self.density_excess, self.fluid_flag, s.rho_ref, s.nu,
                            self.neighbours, self.count, h, self.period_x,
                            s.m11, s.m12, s.m21, s.m22, self.stress_divergence,
                            self.walls_only_push, s.txx, s.txz, s.tzz, *self.gravity,

@@ -25,7 +25,7 @@ that value only inside the rates, and not in the state, drove eps to its floor a
 import numpy as np
 from numba import njit, prange
 
-from .correction import corrected
+from .correction import renormalized
 from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
 
@@ -52,13 +52,17 @@ def eddy_viscosity(n, k, eps, c_mu, kind, moving_kind, nu):
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, wall_kind, neighbours,
+def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, fluid_flag, neighbours,
                      count, h, dx_lattice, period_x, m11, m12, m21, m22,
                      dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2,
                      wall_function, dk, deps, wall_y):
     """Rates Dk/Dt [m^2/s^3] and Deps/Dt [m^2/s^4] of Eq. 2 for moving particles 0..n-1, and
-    wall_y, the distance to the nearest wall surface within 2h [m] (1e300 if none)."""
+    wall_y, the distance to the nearest wall surface within 2h [m] (1e300 if none).
+
+    fluid_flag (0.0 on wall particles, 1.0 otherwise, ``forces.pair_inputs``) selects the
+    neighbours arithmetically, so that the pair loop has no branch and vectorises."""
     eps2 = 0.01 * h * h
+    w0 = wendland_c2(0.0, h)
     for i in prange(n):
         if kind[i] != moving_kind:
             dk[i] = 0.0
@@ -66,38 +70,48 @@ def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, wall_kind, 
             continue
         diff_k = 0.0
         diff_e = 0.0
-        eps_sum = volume[i] * eps[i] * wendland_c2(0.0, h)
-        weight = volume[i] * wendland_c2(0.0, h)
-        wall_distance = 1.0e300
+        k_i = k[i]
+        eps_i = eps[i]
+        nu_i = nu[i]
+        a11 = m11[i]
+        a12 = m12[i]
+        a21 = m21[i]
+        a22 = m22[i]
+        eps_sum = volume[i] * eps_i * w0
+        weight = volume[i] * w0
         for m in range(count[i]):
             j = neighbours[i, m]
             dx, dz = pair_offset(x, z, i, j, period_x)
             r2 = dx * dx + dz * dz
             r = r2 ** 0.5
-            if kind[j] == wall_kind:
-                wall_distance = min(wall_distance, r)
-                continue
+            fluid_j = fluid_flag[j]
             f = wendland_c2_dw_over_r(r, h)
-            cgx, cgz = corrected(i, f * dx, f * dz, m11, m12, m21, m22)
-            lap = volume[j] * (nu[i] + nu[j]) * (dx * cgx + dz * cgz) / (r2 + eps2)
-            diff_k += lap * (k[i] - k[j])
-            diff_e += lap * (eps[i] - eps[j])
-            wij = volume[j] * wendland_c2(r, h)
+            cgx, cgz = renormalized(a11, a12, a21, a22, f * dx, f * dz)
+            lap = fluid_j * volume[j] * (nu_i + nu[j]) * (dx * cgx + dz * cgz) / (r2 + eps2)
+            diff_k += lap * (k_i - k[j])
+            diff_e += lap * (eps_i - eps[j])
+            wij = fluid_j * volume[j] * wendland_c2(r, h)
             eps_sum += eps[j] * wij
             weight += wij
         strain2 = (2.0 * dudx[i] * dudx[i] + 2.0 * dwdz[i] * dwdz[i]
                    + (dudz[i] + dwdx[i]) * (dudz[i] + dwdx[i]))
-        nu_t = c_mu * k[i] * k[i] / eps[i]
+        nu_t = c_mu * k_i * k_i / eps_i
         production = nu_t * strain2
-        eps_i = eps[i]
-        if wall_function and wall_distance < 2.0 * h:
-            wall_y[i] = max(wall_distance - 0.5 * dx_lattice, 0.5 * dx_lattice)
-        else:
-            wall_y[i] = 1.0e300
+        wall_y[i] = 1.0e300
+        if wall_function:
+            # a separate pass: a min-reduction in the loop above stops it vectorising
+            wall_distance = 1.0e300
+            for m in range(count[i]):
+                j = neighbours[i, m]
+                if fluid_flag[j] == 0.0:
+                    dx, dz = pair_offset(x, z, i, j, period_x)
+                    wall_distance = min(wall_distance, (dx * dx + dz * dz) ** 0.5)
+            if wall_distance < 2.0 * h:
+                wall_y[i] = max(wall_distance - 0.5 * dx_lattice, 0.5 * dx_lattice)
         smoothed = eps_sum / weight
         dk[i] = production + diff_k / sigma_k - eps_i
-        deps[i] = (c_eps1 * eps_i / k[i] * production + diff_e / sigma_eps
-                   - c_eps2 * eps_i / k[i] * smoothed)
+        deps[i] = (c_eps1 * eps_i / k_i * production + diff_e / sigma_eps
+                   - c_eps2 * eps_i / k_i * smoothed)
 
 
 @njit(parallel=True, cache=True)
@@ -141,7 +155,7 @@ class KEpsilonTurbulence:
 
     def after_forces(self, model, s):
         c = self.c
-        turbulence_sweep(s.n, s.x, s.z, model.volume, s.k, s.eps, s.nu, s.kind, 0, 1,
+        turbulence_sweep(s.n, s.x, s.z, model.volume, s.k, s.eps, s.nu, s.kind, 0, model.fluid_flag,
                          model.neighbours, model.count, model.h, self.dx, model.period_x,
                          s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz,
                          c["c_mu"], c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
