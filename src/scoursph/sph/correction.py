@@ -27,6 +27,12 @@ def renormalized(b11, b12, b21, b22, gx, gz):
 
 
 @njit(inline="always", cache=True)
+def matrix_of(i, m11, m12, m21, m22):
+    """The renormalization matrix M_i as four locals (load it once per particle)."""
+    return m11[i], m12[i], m21[i], m22[i]
+
+
+@njit(inline="always", cache=True)
 def corrected(i, gx, gz, m11, m12, m21, m22):
     """Renormalized kernel gradient M_i grad W_ij. [1/m^3]"""
     return renormalized(m11[i], m12[i], m21[i], m22[i], gx, gz)

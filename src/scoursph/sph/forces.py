@@ -51,7 +51,7 @@ a periodic Shepard filter, and needs no free-surface detection. delta = 0.1 (Ant
 """
 from numba import njit, prange
 
-from .correction import renormalized
+from .correction import matrix_of, renormalized
 from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
 
@@ -96,10 +96,7 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
         rho_i = rho[i]
         nu_i = nu[i]
         excess_i = density_excess[i]
-        a11 = m11[i]
-        a12 = m12[i]
-        a21 = m21[i]
-        a22 = m22[i]
+        a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
         p_over_rho2_i = p_over_rho2[i]
         hydrostatic_i = rho_ref[i] * inv_c2
         wall_side_i = (max(p[i], 0.0) if walls_only_push else p[i]) / (rho_i * rho_i)

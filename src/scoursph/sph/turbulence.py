@@ -25,7 +25,7 @@ that value only inside the rates, and not in the state, drove eps to its floor a
 import numpy as np
 from numba import njit, prange
 
-from .correction import renormalized
+from .correction import matrix_of, renormalized
 from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
 
@@ -73,10 +73,7 @@ def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, fluid_flag,
         k_i = k[i]
         eps_i = eps[i]
         nu_i = nu[i]
-        a11 = m11[i]
-        a12 = m12[i]
-        a21 = m21[i]
-        a22 = m22[i]
+        a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
         eps_sum = volume[i] * eps_i * w0
         weight = volume[i] * w0
         for m in range(count[i]):
