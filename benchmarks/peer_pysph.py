@@ -22,7 +22,9 @@ scoursph modes:
 - paper: the scene as written (renormalized gradients, delta-SPH, XSPH 0.01, Adami walls);
 - lean: the physics of PySPH's WCSPH scheme as closely as scoursph's options allow:
   numerics.method=lean (no renormalization, no geometry sweep), artificial viscosity
-  alpha = 0.1, XSPH eps = 0.5, no density diffusion.
+  alpha = 0.1, XSPH eps = 0.5, no density diffusion;
+- lean_pec: lean with numerics.integrator=lagged_predictor, one evaluation per step like
+  PySPH's PECIntegrator (compared with mode ``pec``).
 Remaining differences are listed in docs/benchmarks.md ("Peer comparison with PySPH").
 
 The machine is shared, so each code runs in its own process, alternately (the order reversed
@@ -58,6 +60,7 @@ MODES = {
     "lean": ["numerics.method=lean", f"numerics.artificial_viscosity={ALPHA}",
              f"numerics.xsph={PYSPH_XSPH}", "numerics.density_diffusion=0"],
 }
+MODES["lean_pec"] = MODES["lean"] + ["numerics.integrator=lagged_predictor"]
 PYSPH_MODES = ("epec", "pec")
 
 
@@ -157,9 +160,12 @@ def plot(table: pd.DataFrame, path: Path) -> None:
 
     labels = {("pysph", "epec"): "PySPH WCSPH, EPEC (2 evaluations/step)",
               ("pysph", "pec"): "PySPH WCSPH, PEC (1 evaluation/step)",
-              ("scoursph", "lean"): "scoursph lean", ("scoursph", "paper"): "scoursph paper"}
-    order = [("pysph", "epec"), ("pysph", "pec"), ("scoursph", "lean"), ("scoursph", "paper")]
-    colours = ["#9e9e9e", "#cfcfcf", "#1f77b4", "#ff7f0e"]
+              ("scoursph", "lean"): "scoursph lean (2 evaluations/step)",
+              ("scoursph", "lean_pec"): "scoursph lean, lagged predictor (1 evaluation/step)",
+              ("scoursph", "paper"): "scoursph paper (2 evaluations/step)"}
+    order = [("pysph", "epec"), ("pysph", "pec"), ("scoursph", "lean"), ("scoursph", "lean_pec"),
+             ("scoursph", "paper")]
+    colours = ["#9e9e9e", "#cfcfcf", "#1f77b4", "#aec7e8", "#ff7f0e"]
     sizes = sorted(table["size"].unique(), key=lambda s: table[table["size"] == s]
                    ["n_particles"].iloc[0])
     fig, ax = plt.subplots(figsize=(7, 4.6))
@@ -170,7 +176,8 @@ def plot(table: pd.DataFrame, path: Path) -> None:
             row = table[(table["size"] == size) & (table["code"] == key[0])
                         & (table["mode"] == key[1])]
             values.append(row["particle_steps_per_s"].iloc[0] / 1e6 if len(row) else 0.0)
-            ratios.append(row["ratio_vs_pysph"].iloc[0] if len(row) else 0.0)
+            column = "ratio_vs_pysph_pec" if key[1] in ("pec", "lean_pec") else "ratio_vs_pysph"
+            ratios.append(row[column].iloc[0] if len(row) else 0.0)
         xs = np.arange(len(sizes)) + (k - (len(order) - 1) / 2) * width
         bars = ax.bar(xs, values, width, color=colour, label=labels[key])
         for bar, ratio in zip(bars, ratios):
@@ -183,7 +190,7 @@ def plot(table: pd.DataFrame, path: Path) -> None:
     ax.set_xticks(np.arange(len(sizes)), names)
     ax.set(ylabel="million particle-steps / s (median)",
            title=f"2-D dam break, {THREADS} thread(s), Wendland C2, h = 1.5 dx\n"
-                 "(labels: ratio to PySPH EPEC, same run)")
+                 "(labels: ratio to PySPH with the same evaluations per step, same run)")
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
     ax.set_ylim(top=ax.get_ylim()[1] * 1.08)
     fig.tight_layout()
@@ -235,7 +242,7 @@ def main():
                     info[key] = res
                     load = os.getloadavg()[0]
                     loads.append(load)
-                    print(f"  round {r + 1}: {code:8s} {mode:5s} {res['n_particles']} "
+                    print(f"  round {r + 1}: {code:8s} {mode:8s} {res['n_particles']} "
                           f"particles, {steps} steps in {res['wall_s']:.3f} s "
                           f"({res['n_particles'] * steps / res['wall_s'] / 1e6:.3f} "
                           f"M particle-steps/s), load average {load:.1f}", flush=True)
@@ -280,12 +287,14 @@ def main():
         print("  WARNING: the machine was oversubscribed (load > cores): other jobs shared the "
               "cores, and multi-threaded timings then swing by up to 10x between processes; "
               "rerun when it is quieter")
-    targets = {"lean": 2.0, "paper": 1.0}
+    targets = {"lean": 2.0, "lean_pec": 2.0, "paper": 1.0}
     for _, row in table[table["code"] == "scoursph"].iterrows():
-        ok = row["ratio_vs_pysph"] >= targets[row["mode"]]
-        print(f"  {row['size']:>4s} {row['mode']:5s}: {row['ratio_vs_pysph']:.2f}x PySPH EPEC "
-              f"(target {targets[row['mode']]:.1f}x: {'met' if ok else 'NOT met'}), "
-              f"{row['ratio_vs_pysph_pec']:.2f}x PySPH PEC")
+        peer = "pec" if row["mode"] == "lean_pec" else "epec"
+        ratio = row["ratio_vs_pysph_pec" if peer == "pec" else "ratio_vs_pysph"]
+        ok = ratio >= targets[row["mode"]]
+        print(f"  {row['size']:>4s} {row['mode']:8s}: {ratio:.2f}x PySPH {peer.upper()} "
+              f"(target {targets[row['mode']]:.1f}x: {'met' if ok else 'NOT met'}); "
+              f"{row['ratio_vs_pysph']:.2f}x EPEC, {row['ratio_vs_pysph_pec']:.2f}x PEC")
 
 
 if __name__ == "__main__":

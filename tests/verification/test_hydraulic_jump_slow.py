@@ -28,7 +28,7 @@ from scoursph.scene import load_scene
 
 from ..conftest import SCENES
 
-H1, H2_BELANGER, OUTLET_X = 0.03, 0.1342, 2.0   # config/scenes/hydraulic_jump.yaml (Fr1 = 3.5)
+H1, U1, H2_BELANGER, OUTLET_X = 0.03, 1.899, 0.1342, 2.0   # scene hydraulic_jump (Fr1 = 3.5)
 END_TIME, START_UP = 10.0, 4.0                  # [s]
 
 
@@ -71,7 +71,7 @@ def test_sequent_depths_follow_belanger_and_the_toe_stays_inside(tmp_path, verif
           f"fixed frame {table.ratio_fixed_frame.median():.3f} ({len(table)} snapshots)")
     plot_hydraulic_jump(log, centres, depth, H1, H2_BELANGER, START_UP,
                         verification_dir / "hydraulic_jump_toe_and_depth.png",
-                        "hydraulic_jump", f"tests (slow, {END_TIME:g} s)")
+                        "hydraulic_jump", f"tests (slow, {END_TIME:g} s)", momentum, U1)
     assert np.all((toes[np.isfinite(toes)] > 0.0) & (toes[np.isfinite(toes)] < OUTLET_X))
     assert len(table) >= 10
     assert abs(table.ratio_jump_frame.median() - 1.0) < 0.05        # issue 4: within 5 %

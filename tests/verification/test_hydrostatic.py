@@ -1,4 +1,6 @@
-"""Water at rest in a tank: hydrostatic pressure, no leak through walls, free surface in place."""
+"""Water at rest in a tank: hydrostatic pressure, no leak through walls, free surface in place,
+with both integrators (numerics.integrator: two_stage, the paper's; lagged_predictor, one
+force evaluation per step)."""
 import numpy as np
 import pytest
 
@@ -11,10 +13,11 @@ from ..conftest import SCENES
 RHO, G, DEPTH = 1000.0, 9.81, 0.2   # config/scenes/hydrostatic.yaml
 
 
-@pytest.fixture(scope="module")
-def settled(tmp_path_factory):
+@pytest.fixture(scope="module", params=["two_stage", "lagged_predictor"])
+def settled(tmp_path_factory, request):
     out = tmp_path_factory.mktemp("hydrostatic")
-    scene = load_scene(SCENES / "hydrostatic.yaml", ["output.end_time=1.5"])
+    scene = load_scene(SCENES / "hydrostatic.yaml",
+                       ["output.end_time=1.5", f"numerics.integrator={request.param}"])
     assert run_scene(scene, out, progress=False).status == "complete"
     return read_snapshot(out, -1)
 

@@ -1,5 +1,7 @@
-"""Classic hydraulic jump: toe position and outlet depth over time, and the time-mean water
-depth against the sequent depths of the Belanger equation."""
+"""Classic hydraulic jump: toe position and outlet depth over time, the time-mean water depth
+against the sequent depths of the Belanger equation and, if given, the time-mean momentum
+function int (p/rho + u^2) dz against its inflow value U1^2 h1 + g h1^2 / 2 (conserved across a
+jump on a frictionless horizontal bed)."""
 from pathlib import Path
 
 import numpy as np
@@ -10,10 +12,14 @@ from .style import add_provenance, plt
 
 def plot_hydraulic_jump(log: pd.DataFrame, centres: np.ndarray, mean_depth: np.ndarray,
                         h1: float, h2_belanger: float, averaged_from: float, path: Path,
-                        scene: str, config: str) -> None:
-    """log: log.jsonl columns t, toe_m, outlet_depth_m; mean_depth [m] at centres [m]: the
-    time mean over t >= averaged_from [s]."""
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6.5))
+                        scene: str, config: str, mean_momentum: np.ndarray | None = None,
+                        u1: float | None = None) -> None:
+    """log: log.jsonl columns t, toe_m, outlet_depth_m; mean_depth [m] and mean_momentum
+    [m^3/s^2] at centres [m]: time means over t >= averaged_from [s]; u1 the inflow velocity
+    [m/s] (needed with mean_momentum)."""
+    panels = 3 if mean_momentum is not None else 2
+    fig, axes = plt.subplots(panels, 1, figsize=(8, 3.25 * panels))
+    top, bottom = axes[0], axes[1]
     top.plot(log["t"], log["toe_m"], "-", label="toe (depth > (h1 + h2) / 2)")
     top.set(xlabel="t [s]", ylabel="toe position x [m]", title="jump toe held by the tailgate")
     gate = top.twinx()
@@ -28,6 +34,13 @@ def plot_hydraulic_jump(log: pd.DataFrame, centres: np.ndarray, mean_depth: np.n
     bottom.axhline(100 * h2_belanger, color="C1", ls=":", label="Belanger h2")
     bottom.set(xlabel="x [m]", ylabel="water depth [cm]", title="time-mean depth profile")
     bottom.legend(fontsize=7)
+    if mean_momentum is not None:
+        inflow = u1**2 * h1 + 9.81 * h1**2 / 2
+        axes[2].plot(centres, 1e3 * mean_momentum, "o-", ms=3, label="SPH, time mean")
+        axes[2].axhline(1e3 * inflow, color="C1", ls=":", label="inflow U1^2 h1 + g h1^2 / 2")
+        axes[2].set(xlabel="x [m]", ylabel="momentum function [1e-3 m^3/s^2]",
+                    title="int (p/rho + u^2) dz: conserved across the jump (frictionless bed)")
+        axes[2].legend(fontsize=7)
     add_provenance(fig, scene, config)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(path)

@@ -124,6 +124,10 @@ SCENE_SCHEMA = {
             "additionalProperties": False,
             "properties": {
                 "method": {"enum": ["paper", "lean"]},
+                "integrator": {"enum": ["two_stage", "lagged_predictor"],
+                               "description": "two_stage: two force evaluations per step (the "
+                               "paper's); lagged_predictor: the predictor reuses the previous "
+                               "step's rates, one evaluation per step (PySPH's PEC default)"},
                 "courant": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.5},
                 "xsph": {"type": "number", "minimum": 0, "maximum": 1},
                 "density_diffusion": {"type": "number", "minimum": 0, "maximum": 1},
@@ -200,6 +204,7 @@ SCENE_SCHEMA = {
 
 NUMERICS_DEFAULTS = {
     "method": "paper",
+    "integrator": "two_stage",
     "courant": 0.25,
     "xsph": 0.01,
     "density_diffusion": 0.1,

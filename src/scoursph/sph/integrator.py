@@ -3,6 +3,10 @@
 One step of length dt, with R(.) the rates of the force sweep and v~ the XSPH velocity:
     stage 1:  R^n = R(y^n);  v* = v^n + dt/2 a^n,  x* = x^n + dt/2 v~^n,  rho* = rho^n + dt/2 Drho^n
     stage 2:  R*  = R(y*);   x^{n+1} = x^n + dt v~*,  v^{n+1} = v^n + dt a*,  rho^{n+1} = rho^n + dt Drho*
+With numerics.integrator = lagged_predictor, stage 1 reuses the rates of the previous step's
+stage 2 (R^{n-1/2} instead of R^n; the first step evaluates them): one evaluation per step, as
+PySPH's PECIntegrator, at the price of a predictor that lags by half a step. It is there for a
+like-for-like speed comparison (benchmarks/peer_pysph.py); the paper's method is two_stage.
 Only fluid particles move; walls stay where they are, and so do frozen particles (``frozen``
 = 1), whose velocity is held at zero while their density keeps evolving.
 """

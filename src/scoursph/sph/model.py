@@ -105,6 +105,7 @@ class Model:
         self.contact_radius = forces.CONTACT_RADIUS_IN_DX * scene.dx
         self.contact_coef = self.numerics["wall_repulsion"] * self.sound_speed ** 2
         self.walls_only_push = self.numerics["wall_pressure"] == "push_only"
+        self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
         lean = self.numerics["method"] == "lean"
         renormalize = self.numerics["renormalization"] and not lean
         self.min_determinant = MIN_DETERMINANT if renormalize else NO_CORRECTION
@@ -188,7 +189,8 @@ class Model:
                                    s.x_old, s.z_old, s.u_old, s.w_old, s.rho_old)
         for hook in self._hooks("save_step_start"):
             hook(self, s)
-        self.evaluate(s)
+        if not (self.lagged_predictor and self.steps_done > 0):
+            self.evaluate(s)        # else: stage 1 reuses the last step's rates
         dt, limit = timestep.stable_time_step(
             self.h, self.sound_speed, self.numerics["courant"],
             *timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID))
