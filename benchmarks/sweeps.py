@@ -1,10 +1,12 @@
 """Cost of each sweep of a step and its pair-interaction rate (issue 3).
 
-    python benchmarks/sweeps.py [--across 208] [--calls 20]
+    python benchmarks/sweeps.py [--across 208] [--calls 20] [--scene sill_fixed_bed --dx 0.004]
 
 Times each sweep of ``Model.evaluate`` separately on the dam break (paper's method) after JIT
 warm-up: median of ``--calls`` calls. A pair interaction is one (i, j) entry of the neighbour
-table visited by the sweep. Writes benchmarks/results/sweeps.csv and sweeps.png.
+table visited by the sweep. With --scene, another scene (at --dx) is timed instead, and its
+components' sweeps too (k-epsilon, granular phase), each counted over the pairs of the
+non-wall particles. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
 import argparse
 import statistics
@@ -16,12 +18,11 @@ import pandas as pd
 
 from scoursph.run import prepare
 from scoursph.scene import load_scene
-from scoursph.sph import eos, forces, walls
-from scoursph.sph.correction import geometry_sweep
+from scoursph.sph import eos, walls
 from scoursph.sph.state import KIND_WALL
 
 HERE = Path(__file__).resolve().parent
-SCENE = HERE.parent / "config" / "scenes" / "dam_break.yaml"
+SCENES = HERE.parent / "config" / "scenes"
 
 
 def median_ms(function, calls):
@@ -38,14 +39,18 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--across", type=int, default=208)
     parser.add_argument("--calls", type=int, default=20)
+    parser.add_argument("--scene", default="dam_break", help="a scene of config/scenes")
+    parser.add_argument("--dx", type=float, default=None, help="[m], with --scene")
     args = parser.parse_args()
-    scene = load_scene(SCENE, [f"resolution.dx={0.1 / args.across}"])
+    dx = args.dx if args.dx else 0.1 / args.across
+    scene = load_scene(SCENES / f"{args.scene}.yaml", [f"resolution.dx={dx}"])
     s, m = prepare(scene)
     for _ in range(3):
         m.step(s)
     n, h, c = s.n, m.h, m.sound_speed
     wall = s.live("kind") == KIND_WALL
     count = m.count[:n].astype(np.int64)
+    moving_pairs = int(count[~wall].sum())
     sweeps = {
         "neighbour list": (lambda: m.find_neighbours(s), int(count.sum())),
         "equation of state": (lambda: eos.pressure_from_density(
@@ -54,18 +59,14 @@ def main():
             n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, m.neighbours,
             m.count, h, m.period_x, *m.gravity, c, m.slip_sign, m.walls_only_push,
             s.u_grad, s.w_grad, s.u_mirror, s.w_mirror), int(count[wall].sum())),
-        "geometry (renormalization, grad v)": (lambda: geometry_sweep(
-            n, s.x, s.z, m.volume, s.u_grad, s.w_grad, m.neighbours, m.count, h, m.period_x,
-            m.min_determinant, s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz),
-            int(count.sum())),
-        "forces (continuity, momentum, XSPH)": (lambda: forces.force_sweep(
-            n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p,
-            s.mass, m.volume, m.p_over_rho2, m.density_excess, m.fluid_flag, s.rho_ref, s.nu,
-            m.neighbours, m.count, h, m.period_x,
-            s.m11, s.m12, s.m21, s.m22, m.stress_divergence, m.walls_only_push, s.txx, s.txz,
-            s.tzz, *m.gravity, c, m.diffusion_coef, m.numerics["artificial_viscosity"],
-            m.numerics["xsph"], m.contact_radius, m.contact_coef, s.ax, s.az, s.drho, s.xsph_u, s.xsph_w), int(count[~wall].sum())),
+        "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s), int(count.sum())),
+        "forces (continuity, momentum, XSPH)": (lambda: m.sweep_forces(s), moving_pairs),
     }
+    for component in m.components:          # k-epsilon, granular phase (other scenes)
+        for hook in ("after_geometry", "viscosity", "after_forces"):
+            if hasattr(component, hook):
+                sweeps[f"{type(component).__name__}.{hook}"] = (
+                    lambda c=component, k=hook: getattr(c, k)(m, s), moving_pairs)
     step_ms = median_ms(lambda: m.step(s), args.calls)
     rows = []
     for name, (function, pairs) in sweeps.items():
@@ -77,7 +78,9 @@ def main():
     print(f"{n} particles, step {step_ms:.1f} ms ({n / step_ms * 1e-3:.2f} M particle-steps/s)")
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     (HERE / "results").mkdir(exist_ok=True)
-    table.assign(n_particles=n, step_ms=step_ms).to_csv(HERE / "results" / "sweeps.csv", index=False)
+    name = "sweeps" if args.scene == "dam_break" else f"sweeps_{args.scene}"
+    table.assign(n_particles=n, step_ms=step_ms, scene=args.scene).to_csv(
+        HERE / "results" / f"{name}.csv", index=False)
 
     import matplotlib
     matplotlib.use("Agg")
@@ -86,10 +89,10 @@ def main():
     rated = table.dropna()
     ax.barh(rated["sweep"], rated["pairs_per_s"] / 1e6)
     ax.axvline(300, color="grey", ls="--", lw=0.8, label="issue 3 floor, 300 M/s")
-    ax.set(xlabel="million pair interactions / s (2 threads)", title=f"sweeps at {n} particles")
+    ax.set(xlabel="million pair interactions / s (2 threads)", title=f"{args.scene}: sweeps at {n} particles")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(HERE / "results" / "sweeps.png", dpi=110)
+    fig.savefig(HERE / "results" / f"{name}.png", dpi=110)
 
 
 if __name__ == "__main__":

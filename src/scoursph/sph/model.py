@@ -147,37 +147,52 @@ class Model:
 
     def evaluate(self, s: ParticleState) -> None:
         """Rates of change a, D rho/Dt and the XSPH velocity of the current state."""
-        n, h, c = s.n, self.h, self.sound_speed
         self.find_neighbours(s)
-        eos.pressure_from_density(n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p)
-        walls.wall_sweep(n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL,
-                         self.neighbours, self.count, h, self.period_x, *self.gravity, c,
-                         self.slip_sign, self.walls_only_push, s.u_grad, s.w_grad,
-                         s.u_mirror, s.w_mirror)
-        forces.pair_inputs(n, s.mass, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, self.volume,
-                           self.p_over_rho2, self.density_excess, self.fluid_flag)
-        if self.needs_geometry:
-            geometry_sweep(n, s.x, s.z, self.volume, s.u_grad, s.w_grad, self.neighbours,
-                           self.count, h, self.period_x, self.min_determinant,
-                           s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz)
+        self.sweep_walls(s)
+        self.sweep_geometry(s)
         for hook in self._hooks("after_geometry"):
             hook(self, s)
-        s.nu[:n] = s.nu_ref[:n]
+        s.nu[:s.n] = s.nu_ref[:s.n]
         for hook in self._hooks("viscosity"):
             hook(self, s)
+        self.sweep_forces(s)
+        for hook in self._hooks("after_forces"):
+            hook(self, s)
+
+    def sweep_walls(self, s: ParticleState) -> None:
+        """Pressure (Eq. 1) of the moving particles, Adami wall pressures and ghost
+        velocities, and the per-particle inputs of the pair sweeps."""
+        n = s.n
+        eos.pressure_from_density(n, s.rho, s.rho_ref, s.kind, KIND_WALL, self.sound_speed, s.p)
+        walls.wall_sweep(n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL,
+                         self.neighbours, self.count, self.h, self.period_x, *self.gravity,
+                         self.sound_speed, self.slip_sign, self.walls_only_push,
+                         s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
+        forces.pair_inputs(n, s.mass, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, self.volume,
+                           self.p_over_rho2, self.density_excess, self.fluid_flag)
+
+    def sweep_geometry(self, s: ParticleState) -> None:
+        """Renormalization matrices and the corrected velocity gradient, if anything needs them."""
+        if self.needs_geometry:
+            geometry_sweep(s.n, s.x, s.z, self.volume, s.u_grad, s.w_grad, self.neighbours,
+                           self.count, self.h, self.period_x, self.min_determinant,
+                           s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz)
+
+    def sweep_forces(self, s: ParticleState) -> None:
+        """Continuity, momentum and XSPH (``forces.force_sweep``) with the current nu."""
+        n = s.n
         if self.stress_divergence:
             forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
         forces.force_sweep(n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror,
                            s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
                            self.density_excess, self.fluid_flag, s.rho_ref, s.nu,
-                           self.neighbours, self.count, h, self.period_x,
+                           self.neighbours, self.count, self.h, self.period_x,
                            s.m11, s.m12, s.m21, s.m22, self.stress_divergence,
                            self.walls_only_push, s.txx, s.txz, s.tzz, *self.gravity,
-                           c, self.diffusion_coef, self.numerics["artificial_viscosity"],
-                           self.numerics["xsph"], self.contact_radius, self.contact_coef,
+                           self.sound_speed, self.diffusion_coef,
+                           self.numerics["artificial_viscosity"], self.numerics["xsph"],
+                           self.contact_radius, self.contact_coef,
                            s.ax, s.az, s.drho, s.xsph_u, s.xsph_w)
-        for hook in self._hooks("after_forces"):
-            hook(self, s)
 
     # -- one time step -------------------------------------------------------------------------
     def step(self, s: ParticleState):
