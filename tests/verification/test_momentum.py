@@ -1,5 +1,6 @@
-"""The pressure pair force conserves total linear momentum to round-off (no walls, no gravity)."""
+"""The pair forces conserve total linear momentum to round-off (no walls, no gravity)."""
 import numpy as np
+import pytest
 
 from scoursph.scene import scene_from_dict
 from scoursph.scene.initial import initial_columns
@@ -35,3 +36,30 @@ def test_pair_forces_conserve_momentum():
     magnitude = np.dot(mass, np.hypot(s.live("u"), s.live("w")))
     # 20 steps of the two-stage integrator: still round-off (1e-12 of sum m |v|)
     assert np.abs(final - initial).max() < 1e-12 * magnitude
+
+
+@pytest.mark.parametrize("renormalization", [True, False])
+def test_viscous_pair_forces_conserve_momentum_with_renormalization(renormalization):
+    # a free blob in a non-linear shear flow with an eddy-like viscosity nu = 0.005 m^2/s,
+    # densities perturbed by +-1 %: the viscous pair forces must still cancel. (The one-sided
+    # renormalized Laplacian, M_i grad W_ij with V_j, left a net force of -3.9e-3 sum |f| here.)
+    scene = scene_from_dict({
+        "name": "sheared_blob", "domain": {"x_min": -0.1, "x_max": 0.3, "z_min": -0.1, "z_max": 0.3},
+        "gravity": [0.0, 0.0], "resolution": {"dx": 0.005}, "sound_speed": {"value": 10.0},
+        "materials": {"water": {"phase": "water", "density": 1000.0, "viscosity": 0.005}},
+        "fluid": [{"material": "water", "rectangle": [0.0, 0.0, 0.2, 0.1],
+                   "initial_pressure": "zero"}],
+        "numerics": {"renormalization": renormalization, "density_diffusion": 0.0, "xsph": 0.0},
+        "output": {"end_time": 0.01, "interval": 0.01},
+    })
+    s = state_from_columns(initial_columns(scene))
+    n = s.n
+    z = s.z[:n]
+    s.u[:n] = np.sqrt(z / 0.1) + 0.2 * np.sin(60.0 * z)
+    s.rho[:n] *= 1.0 + np.random.default_rng(5).uniform(-0.01, 0.01, n)
+    model = Model(scene, s.capacity)
+    model.evaluate(s)
+    mass = s.live("mass")
+    force = np.dot(mass, s.live("ax"))
+    scale = np.dot(mass, np.abs(s.live("ax")))
+    assert abs(force) < 1e-12 * scale

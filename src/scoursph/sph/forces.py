@@ -9,9 +9,16 @@ grad W is the raw kernel gradient (Monaghan 1992 pressure term, momentum-conserv
 the renormalized one (see ``correction``).
 
 Viscous term, two operators (numerics.viscous_operator):
-- "laplacian" (default): sum_j V_j (nu_i + nu_j) (v_i - v_j) (x_ij . grad^ W_ij) / (r_ij^2 + 0.01 h^2),
+- "laplacian" (default):
+      sum_j (m_j / rho_ij) (nu_i + nu_j) (v_i - v_j) (x_ij . G_ij) / (r_ij^2 + 0.01 h^2),
+      G_ij = 1/2 (M_i + M_j) grad W_ij,  rho_ij = (rho_i + rho_j) / 2,
   the single-pass form of the same family as the paper's diffusion terms of k and epsilon
-  (Eq. 2), exact for nu (laplacian of v) with constant nu and a linear-consistent gradient;
+  (Eq. 2), exact for nu (laplacian of v) with constant nu where M is uniform. The pair factor
+  is symmetric in i and j, so the viscous pair forces cancel and conserve momentum. With
+  M_i grad W_ij and V_j instead (one-sided renormalization) they do not: measured on a sheared
+  free blob with nu = 0.005 m^2/s, a net force of -0.4 % of sum |f|, which in the classic jump
+  (nu_t up to 5e-3 m^2/s) acted as a bed friction on the subcritical flow: the momentum
+  function fell by 16 % over the 1.4 m after the roller on a free-slip bed;
 - "stress_divergence": sum_j V_j (T_j - T_i) . grad^ W_ij with T = nu S and S from the
   renormalized velocity gradient: the literal form of Eq. 1. Its two-pass (gradient of a
   gradient) stencil does not see nearest-neighbour differences: in plane Poiseuille flow at
@@ -143,7 +150,11 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
                 acc_x += volume_j * ((txx[j] - txx[i]) * cgx + (txz[j] - txz[i]) * cgz)
                 acc_z += volume_j * ((txz[j] - txz[i]) * cgx + (tzz[j] - tzz[i]) * cgz)
             else:
-                laplacian = volume_j * (nu_i + nu[j]) * (dx * cgx + dz * cgz) * inv_r2
+                # pair-symmetric: 1/2 (M_i + M_j) grad W and m_j / rho_ij (momentum-conserving)
+                sgx, sgz = renormalized(0.5 * (a11 + m11[j]), 0.5 * (a12 + m12[j]),
+                                        0.5 * (a21 + m21[j]), 0.5 * (a22 + m22[j]), gx, gz)
+                laplacian = (mass_j * inv_rho_mean * (nu_i + nu[j]) * (dx * sgx + dz * sgz)
+                             * inv_r2)
                 acc_x += laplacian * (u_i - u_grad[j])
                 acc_z += laplacian * (w_i - w_grad[j])
             # density diffusion and XSPH, fluid neighbours only
