@@ -7,15 +7,21 @@ from scoursph.scene.initial import initial_columns
 from scoursph.sph.model import Model, state_from_columns
 
 
-def test_pair_forces_conserve_momentum():
-    scene = scene_from_dict({
+def free_blob(height: float, viscosity: float, numerics: dict | None = None):
+    """A gravity-free blob of water 0.2 m wide, dx = 5 mm, no walls. [m, m^2/s]"""
+    return scene_from_dict({
         "name": "free_blob", "domain": {"x_min": -0.1, "x_max": 0.3, "z_min": -0.1, "z_max": 0.3},
         "gravity": [0.0, 0.0], "resolution": {"dx": 0.005}, "sound_speed": {"value": 10.0},
-        "materials": {"water": {"phase": "water", "density": 1000.0, "viscosity": 0.0}},
-        "fluid": [{"material": "water", "rectangle": [0.0, 0.0, 0.2, 0.2],
+        "materials": {"water": {"phase": "water", "density": 1000.0, "viscosity": viscosity}},
+        "fluid": [{"material": "water", "rectangle": [0.0, 0.0, 0.2, height],
                    "initial_pressure": "zero"}],
+        "numerics": numerics or {},
         "output": {"end_time": 0.01, "interval": 0.01},
     })
+
+
+def test_pair_forces_conserve_momentum():
+    scene = free_blob(0.2, 0.0)
     s = state_from_columns(initial_columns(scene))
     rng = np.random.default_rng(3)
     n = s.n
@@ -43,15 +49,8 @@ def test_viscous_pair_forces_conserve_momentum_with_renormalization(renormalizat
     # a free blob in a non-linear shear flow with an eddy-like viscosity nu = 0.005 m^2/s,
     # densities perturbed by +-1 %: the viscous pair forces must still cancel. (The one-sided
     # renormalized Laplacian, M_i grad W_ij with V_j, left a net force of -3.9e-3 sum |f| here.)
-    scene = scene_from_dict({
-        "name": "sheared_blob", "domain": {"x_min": -0.1, "x_max": 0.3, "z_min": -0.1, "z_max": 0.3},
-        "gravity": [0.0, 0.0], "resolution": {"dx": 0.005}, "sound_speed": {"value": 10.0},
-        "materials": {"water": {"phase": "water", "density": 1000.0, "viscosity": 0.005}},
-        "fluid": [{"material": "water", "rectangle": [0.0, 0.0, 0.2, 0.1],
-                   "initial_pressure": "zero"}],
-        "numerics": {"renormalization": renormalization, "density_diffusion": 0.0, "xsph": 0.0},
-        "output": {"end_time": 0.01, "interval": 0.01},
-    })
+    scene = free_blob(0.1, 0.005, {"renormalization": renormalization,
+                                   "density_diffusion": 0.0, "xsph": 0.0})
     s = state_from_columns(initial_columns(scene))
     n = s.n
     z = s.z[:n]
