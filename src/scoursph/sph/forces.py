@@ -68,11 +68,13 @@ CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacin
 @njit(parallel=True, cache=True, fastmath=True)
 def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass, volume,
                 p_over_rho2, density_excess, fluid_flag, rho_ref, nu, neighbours, count, h,
-                period_x, m11, m12, m21, m22, stress_divergence, walls_only_push, txx, txz, tzz,
+                period_x, m11, m12, m21, m22, laplacian_weight, walls_only_push,
                 gravity_x, gravity_z, sound_speed, diffusion_coef, alpha, xsph_coef,
                 contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
     """Rates of change for all non-wall particles among 0..n-1 (paper's method).
 
+    laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
+    adds the stress-divergence operator instead (a branch here stopped the vectorisation).
     diffusion_coef = delta h c [m^2/s]; alpha: Monaghan artificial viscosity (0 in the
     paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
     [m^2/s^2] of the wall contact force. Writes a [m/s^2],
@@ -146,17 +148,14 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
             push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) * inv_contact
             acc_x += push * dx
             acc_z += push * dz
-            if stress_divergence:
-                acc_x += volume_j * ((txx[j] - txx[i]) * cgx + (txz[j] - txz[i]) * cgz)
-                acc_z += volume_j * ((txz[j] - txz[i]) * cgx + (tzz[j] - tzz[i]) * cgz)
-            else:
-                # pair-symmetric: 1/2 (M_i + M_j) grad W and m_j / rho_ij (momentum-conserving)
-                sgx, sgz = renormalized(0.5 * (a11 + m11[j]), 0.5 * (a12 + m12[j]),
-                                        0.5 * (a21 + m21[j]), 0.5 * (a22 + m22[j]), gx, gz)
-                laplacian = (mass_j * inv_rho_mean * (nu_i + nu[j]) * (dx * sgx + dz * sgz)
-                             * inv_r2)
-                acc_x += laplacian * (u_i - u_grad[j])
-                acc_z += laplacian * (w_i - w_grad[j])
+            # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator),
+            # pair-symmetric: 1/2 (M_i + M_j) grad W and m_j / rho_ij (momentum-conserving)
+            sgx, sgz = renormalized(0.5 * (a11 + m11[j]), 0.5 * (a12 + m12[j]),
+                                    0.5 * (a21 + m21[j]), 0.5 * (a22 + m22[j]), gx, gz)
+            laplacian = (laplacian_weight * mass_j * inv_rho_mean * (nu_i + nu[j])
+                         * (dx * sgx + dz * sgz) * inv_r2)
+            acc_x += laplacian * (u_i - u_grad[j])
+            acc_z += laplacian * (w_i - w_grad[j])
             # density diffusion and XSPH, fluid neighbours only
             hydrostatic = -hydrostatic_i * (gravity_x * dx + gravity_z * dz)
             excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
@@ -183,6 +182,32 @@ def pair_inputs(n, mass, rho, p, rho_ref, kind, wall_kind, volume, p_over_rho2,
         p_over_rho2[i] = p[i] / (rho[i] * rho[i])
         density_excess[i] = rho[i] - rho_ref[i]
         fluid_flag[i] = 0.0 if kind[i] == wall_kind else 1.0
+
+
+@njit(parallel=True, cache=True, fastmath=True)
+def stress_divergence_sweep(n, x, z, volume, fluid_flag, neighbours, count, h, period_x,
+                            m11, m12, m21, m22, txx, txz, tzz, ax, az):
+    """a_i += sum_j V_j (T_j - T_i) . grad^ W_ij for the non-wall particles among 0..n-1: the
+    literal viscous term of Eq. 1 (numerics.viscous_operator = stress_divergence). [m/s^2]"""
+    support2 = 4.0 * h * h
+    for i in prange(n):
+        if fluid_flag[i] == 0.0:
+            continue
+        a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
+        acc_x = 0.0
+        acc_z = 0.0
+        for k in range(count[i]):
+            j = neighbours[i, k]
+            dx, dz = pair_offset(x, z, i, j, period_x)
+            r2 = dx * dx + dz * dz
+            if r2 >= support2:
+                continue
+            f = wendland_c2_dw_over_r(r2 ** 0.5, h)
+            cgx, cgz = renormalized(a11, a12, a21, a22, f * dx, f * dz)
+            acc_x += volume[j] * ((txx[j] - txx[i]) * cgx + (txz[j] - txz[i]) * cgz)
+            acc_z += volume[j] * ((txz[j] - txz[i]) * cgx + (tzz[j] - tzz[i]) * cgz)
+        ax[i] += acc_x
+        az[i] += acc_z
 
 
 @njit(parallel=True, cache=True)

@@ -181,18 +181,22 @@ class Model:
     def sweep_forces(self, s: ParticleState) -> None:
         """Continuity, momentum and XSPH (``forces.force_sweep``) with the current nu."""
         n = s.n
-        if self.stress_divergence:
-            forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
         forces.force_sweep(n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror,
                            s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
                            self.density_excess, self.fluid_flag, s.rho_ref, s.nu,
                            self.neighbours, self.count, self.h, self.period_x,
-                           s.m11, s.m12, s.m21, s.m22, self.stress_divergence,
-                           self.walls_only_push, s.txx, s.txz, s.tzz, *self.gravity,
+                           s.m11, s.m12, s.m21, s.m22, 0.0 if self.stress_divergence else 1.0,
+                           self.walls_only_push, *self.gravity,
                            self.sound_speed, self.diffusion_coef,
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
                            self.contact_radius, self.contact_coef,
                            s.ax, s.az, s.drho, s.xsph_u, s.xsph_w)
+        if self.stress_divergence:
+            forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
+            forces.stress_divergence_sweep(n, s.x, s.z, self.volume, self.fluid_flag,
+                                           self.neighbours, self.count, self.h, self.period_x,
+                                           s.m11, s.m12, s.m21, s.m22, s.txx, s.txz, s.tzz,
+                                           s.ax, s.az)
 
     # -- one time step -------------------------------------------------------------------------
     def step(self, s: ParticleState):
