@@ -1,6 +1,5 @@
 """Depth profile, momentum function, Belanger ratio, jump toe and toe speed on synthetic data."""
 import numpy as np
-import pandas as pd
 import pytest
 
 from scoursph.post.depth import (belanger_ratio, depth_profile, jump_toe,
@@ -45,7 +44,7 @@ def test_momentum_function_of_a_hydrostatic_column_is_g_h_squared_over_two_plus_
 
 
 def test_toe_speed_is_the_slope_of_a_moving_toe():
-    t = np.arange(0.0, 3.0, 0.01)
-    log = pd.DataFrame({"t": t, "toe_m": 0.4 - 0.05 * t})
-    assert toe_speed(log, 1.5, 1.0) == pytest.approx(-0.05, rel=1e-9)
-    assert np.isnan(toe_speed(log, 10.0, 1.0))            # no samples near t = 10 s
+    t = np.arange(0.0, 3.0, 0.25)
+    toe = 0.4 - 0.05 * t
+    assert toe_speed(t, toe, 1.5, 1.0) == pytest.approx(-0.05, rel=1e-9)
+    assert np.isnan(toe_speed(t, toe, 10.0, 1.0))            # no samples near t = 10 s

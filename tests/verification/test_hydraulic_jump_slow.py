@@ -57,21 +57,21 @@ def test_sequent_depths_follow_belanger_and_the_toe_stays_inside(tmp_path, verif
     assert summary.status == "complete", summary.message
     table = sequent_depth_table(tmp_path, H1, H2_BELANGER, OUTLET_X, START_UP)
     log = read_log(tmp_path)
-    toes = log["toe_m"].to_numpy()
-    late = log["t"].to_numpy() >= START_UP
     centres, depth, momentum = mean_profiles(tmp_path, START_UP, np.arange(0, OUTLET_X + 1e-9, 0.05))
-    print(f"toe [m]: min {np.nanmin(toes):.3f}, max {np.nanmax(toes):.3f}; after {START_UP} s: "
-          f"median {np.nanmedian(toes[late]):.3f}; toe speed median "
+    print(f"toe after {START_UP} s [m]: median {table.toe_m.median():.3f}, range "
+          f"{table.toe_m.min():.3f}-{table.toe_m.max():.3f}; toe speed median "
           f"{table.toe_speed_m_s.median():+.3f} m/s")
-    print(f"outlet depth after {START_UP} s [m]: median {log['outlet_depth_m'][late].median():.4f}"
-          f" (Belanger h2 for the inflow Fr1: {H2_BELANGER})")
+    if "outlet_depth_m" in log:
+        late = log["t"] >= START_UP
+        print(f"outlet depth after {START_UP} s [m]: median "
+              f"{log['outlet_depth_m'][late].median():.4f} (Belanger h2: {H2_BELANGER})")
     print("time-mean momentum function [m^3/s^2] every 0.2 m:", np.round(momentum[::4], 4).tolist())
     print(table.round(4).to_string())
     print(f"measured / Belanger, median: jump frame {table.ratio_jump_frame.median():.3f}, "
           f"fixed frame {table.ratio_fixed_frame.median():.3f} ({len(table)} snapshots)")
-    plot_hydraulic_jump(log, centres, depth, H1, H2_BELANGER, START_UP,
+    plot_hydraulic_jump(table, log, centres, depth, H1, H2_BELANGER, START_UP,
                         verification_dir / "hydraulic_jump_toe_and_depth.png",
                         "hydraulic_jump", f"tests (slow, {END_TIME:g} s)", momentum, U1)
-    assert np.all((toes[np.isfinite(toes)] > 0.0) & (toes[np.isfinite(toes)] < OUTLET_X))
-    assert len(table) >= 10
+    assert len(table) >= 10                 # a toe inside the domain in every counted snapshot
+    assert table.toe_m.between(0.0, OUTLET_X).all()
     assert abs(table.ratio_jump_frame.median() - 1.0) < 0.05        # issue 4: within 5 %

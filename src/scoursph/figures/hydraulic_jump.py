@@ -10,24 +10,28 @@ import pandas as pd
 from .style import add_provenance, plt
 
 
-def plot_hydraulic_jump(log: pd.DataFrame, centres: np.ndarray, mean_depth: np.ndarray,
+def plot_hydraulic_jump(toe_track: pd.DataFrame, log: pd.DataFrame, centres: np.ndarray,
+                        mean_depth: np.ndarray,
                         h1: float, h2_belanger: float, averaged_from: float, path: Path,
                         scene: str, config: str, mean_momentum: np.ndarray | None = None,
                         u1: float | None = None) -> None:
-    """log: log.jsonl columns t, toe_m, outlet_depth_m; mean_depth [m] and mean_momentum
+    """toe_track: columns t [s], toe_m [m] (scoursph.post.sequent); log: log.jsonl, whose
+    outlet_depth_m is drawn if the outflow has a tailgate; mean_depth [m] and mean_momentum
     [m^3/s^2] at centres [m]: time means over t >= averaged_from [s]; u1 the inflow velocity
     [m/s] (needed with mean_momentum)."""
     panels = 3 if mean_momentum is not None else 2
     fig, axes = plt.subplots(panels, 1, figsize=(8, 3.25 * panels))
     top, bottom = axes[0], axes[1]
-    top.plot(log["t"], log["toe_m"], "-", label="toe (depth > (h1 + h2) / 2)")
-    top.set(xlabel="t [s]", ylabel="toe position x [m]", title="jump toe held by the tailgate")
-    gate = top.twinx()
-    gate.plot(log["t"], 100 * log["outlet_depth_m"], "C1-", lw=0.8, label="outlet depth")
-    gate.axhline(100 * h2_belanger, color="C1", ls=":", label="Belanger h2 (inflow Fr1)")
-    gate.set_ylabel("outlet depth [cm]")
-    gate.grid(False)
-    lines = top.get_legend_handles_labels()[0] + gate.get_legend_handles_labels()[0]
+    top.plot(toe_track["t"], toe_track["toe_m"], "o-", ms=2, label="toe (depth > (h1 + h2) / 2)")
+    top.set(xlabel="t [s]", ylabel="toe position x [m]", title="jump toe")
+    lines = top.get_legend_handles_labels()[0]
+    if "outlet_depth_m" in log:
+        gate = top.twinx()
+        gate.plot(log["t"], 100 * log["outlet_depth_m"], "C1-", lw=0.8, label="outlet depth (tailgate)")
+        gate.axhline(100 * h2_belanger, color="C1", ls=":", label="Belanger h2 (inflow Fr1)")
+        gate.set_ylabel("outlet depth [cm]")
+        gate.grid(False)
+        lines += gate.get_legend_handles_labels()[0]
     top.legend(lines, [line.get_label() for line in lines], loc="lower right", fontsize=7)
     bottom.plot(centres, 100 * mean_depth, "o-", ms=3, label=f"SPH, mean over t >= {averaged_from:g} s")
     bottom.axhline(100 * h1, color="0.4", ls="--", label="inflow depth h1")

@@ -6,8 +6,9 @@ For each snapshot (t >= start_up) with a toe inside the domain:
            roller (a jump is about 6 h2 long) and clear of the outlet, whose fixed
            hydrostatic pressure lowers the momentum function over its last 0.4 m (measured
            at dx = 5 mm, see the issue-4 note);
-  c        toe speed [m/s], positive downstream: slope of a straight-line fit of the logged
-           toe positions over the centred window toe_window [s].
+  c        toe speed [m/s], positive downstream: slope of a straight-line fit of the toe
+           positions of the snapshots within the centred window toe_window [s] (the toe is
+           the first 0.05 m bin deeper than (h1 + h2) / 2, nominal depths).
 Belanger's h2/h1 = (sqrt(1 + 8 Fr^2) - 1) / 2 holds in the frame where the jump is at rest,
 so it is evaluated twice: with Fr1 = U1 / sqrt(g h1) (fixed frame, strictly valid only for a
 stationary toe) and with Fr1' = (U1 - c) / sqrt(g h1) (the jump's frame, the surge form of
@@ -19,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from scoursph.io import read_log, read_snapshot, snapshot_count
+from scoursph.io import read_snapshot, snapshot_count
 from scoursph.post.depth import belanger_ratio, depth_profile, first_deeper_than
 
 GRAVITY = 9.81        # m/s^2
@@ -27,14 +28,14 @@ BIN_WIDTH = 0.05      # m
 OUTLET_ZONE = 0.4     # m
 
 
-def toe_speed(log: pd.DataFrame, time: float, window: float) -> float:
-    """Slope [m/s] of a line fitted to the logged toe_m over [time - window/2, time + window/2]
-    (NaN with fewer than 3 finite samples)."""
-    t, toe = log["t"].to_numpy(), log["toe_m"].to_numpy()
-    near = (np.abs(t - time) <= 0.5 * window) & np.isfinite(toe)
+def toe_speed(times, toes, time: float, window: float) -> float:
+    """Slope [m/s] of a line fitted to the toe positions [m] at times [s] within
+    [time - window/2, time + window/2] (NaN with fewer than 3 finite samples)."""
+    times, toes = np.asarray(times), np.asarray(toes)
+    near = (np.abs(times - time) <= 0.5 * window + 1e-9) & np.isfinite(toes)
     if near.sum() < 3:
         return float("nan")
-    return float(np.polyfit(t[near], toe[near], 1)[0])
+    return float(np.polyfit(times[near], toes[near], 1)[0])
 
 
 def sequent_depth_table(run, h1_nominal: float, h2_nominal: float, outlet_x: float,
@@ -42,25 +43,26 @@ def sequent_depth_table(run, h1_nominal: float, h2_nominal: float, outlet_x: flo
                         outlet_zone: float = OUTLET_ZONE) -> pd.DataFrame:
     """One row per snapshot after start_up: t, toe_m, toe_speed_m_s, h1_m, u1_m_s, h2_m, fr1,
     fr1_jump_frame, ratio_fixed_frame, ratio_jump_frame (measured h2/h1 over Belanger's)."""
-    log = read_log(run)
     bins = np.arange(0.0, outlet_x + 1e-9, BIN_WIDTH)
-    rows = []
+    snapshots = []
     for index in range(snapshot_count(run)):
         ds = read_snapshot(run, index)
-        time = float(ds.attrs["time"])
-        if time < start_up:
-            continue
         water = ds.kind.values == 0
         centres, depth, velocity = depth_profile(ds.x.values[water], ds.z.values[water],
                                                  ds.u.values[water], bins, 0.0, ds.dx)
         toe = first_deeper_than(centres, depth, 0.5 * (h1_nominal + h2_nominal))
+        snapshots.append((float(ds.attrs["time"]), toe, depth, velocity))
+    times = [t for t, *_ in snapshots]
+    toes = [toe for _, toe, *_ in snapshots]
+    rows = []
+    for time, toe, depth, velocity in snapshots:
         upstream = (centres > 0.05) & (centres < toe - 0.1)
         downstream = (centres > toe + 6 * h2_nominal) & (centres < outlet_x - outlet_zone)
-        if not (np.isfinite(toe) and upstream.any() and downstream.any()):
+        if time < start_up or not (np.isfinite(toe) and upstream.any() and downstream.any()):
             continue
         h1, u1 = np.nanmean(depth[upstream]), np.nanmean(velocity[upstream])
         h2 = np.nanmean(depth[downstream])
-        speed = toe_speed(log, time, toe_window)
+        speed = toe_speed(times, toes, time, toe_window)
         fr1, fr1_moving = u1 / np.sqrt(GRAVITY * h1), (u1 - speed) / np.sqrt(GRAVITY * h1)
         rows.append(dict(t=time, toe_m=toe, toe_speed_m_s=speed, h1_m=h1, u1_m_s=u1, h2_m=h2,
                          fr1=fr1, fr1_jump_frame=fr1_moving,
