@@ -7,8 +7,9 @@ References (data/reference/, transcribed there with their sources):
 Issue 2 targets: front RMS relative error <= 12 % and no point > 18 % for T <= 2.5; residual
 height within 10 % of Martin & Moyce up to tau = 1.5. Measured with the paper's method at 40
 particles across a (free-slip walls, no artificial viscosity, wall contact force on):
-- front: RMS 12.4 % against Martin & Moyce (target 12 %: not met), 9.7 % against Koshizuka &
-  Oka; max 16.0 % and 14.5 % (target 18 %: met). Before the wall contact force (forces.py),
+- front: RMS 12.7 % against Martin & Moyce (target 12 %: not met), 10.3 % against Koshizuka &
+  Oka; max 16.0 % and 16.6 % (target 18 %: met). (12.4 % / 9.7 %, max 16.0 % / 14.5 %,
+  before the viscous term was made momentum-conserving and the force loop vectorised.) Before the wall contact force (forces.py),
   tip particles in tension sank into the bed and the front ran 14-16 % RMS ahead (max 21-23 %).
 - residual height: the two particle columns next to the back wall drain too fast early
   (-35 % at tau = 0.77; not met), within 16 % for tau >= 1.
@@ -55,8 +56,8 @@ def test_surge_front_against_experiments(series_40, name, verification_dir):
     errors = front_errors(series_40, name)
     rms = float(np.sqrt(np.mean(errors**2)))
     print(f"{name}: front RMS {rms:.3f}, max {np.abs(errors).max():.3f}, signed {errors.round(3)}")
-    assert rms <= 0.13          # measured 0.124 / 0.097; issue target 0.12 (MM: not met)
-    assert np.abs(errors).max() <= 0.18   # issue target; measured 0.160 / 0.145
+    assert rms <= 0.13          # measured 0.127 / 0.103; issue target 0.12 (MM: not met)
+    assert np.abs(errors).max() <= 0.18   # issue target; measured 0.160 / 0.166
     assert np.mean(errors) > 0  # the weakly compressible inviscid solver runs ahead
 
 
