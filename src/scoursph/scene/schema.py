@@ -134,7 +134,7 @@ SCENE_SCHEMA = {
                 "artificial_viscosity": {"type": "number", "minimum": 0, "maximum": 1},
                 "wall_slip": {"enum": ["no_slip", "free_slip"]},
                 "viscous_operator": {"enum": ["laplacian", "stress_divergence"]},
-                "wall_pressure": {"enum": ["push_only", "extrapolated"]},
+                "wall_pressure": {"enum": ["push_only", "extrapolated", "local"]},
                 "wall_repulsion": {"type": "number", "minimum": 0, "maximum": 1,
                                    "description": "wall contact force D / c^2 (0: off)"},
                 "renormalization": {"type": "boolean"},

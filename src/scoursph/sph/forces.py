@@ -33,6 +33,14 @@ Walls only push: the wall pressure is clamped at zero (``walls``) and, in a flui
 so is the fluid pressure p_i. Otherwise a fluid particle in tension (p_i < 0, common at a free
 surface that meets a wall and at the tip of a surge) is pulled into the wall and leaks through.
 
+Local wall pressure (numerics.wall_pressure = local; local_wall = 1): in the pair (i, wall j)
+the wall's pressure is extrapolated from i alone, p_w = max(p_i + rho_i g . (x_j - x_i), 0),
+instead of the Adami average over all fluid near j. On a flat bed the wall particles at
+x_i - s and x_i + s then push i with equal pressures, so a frictionless bed exerts no
+systematic horizontal force; the Adami p_w grows with the depth along the bed, and under a
+hydraulic jump's roller it pushed the water upstream with 1.7 % of the inflow momentum flux
+(measured at dx = 5 mm).
+
 Wall contact (a backup against penetration, Monaghan 1994, J. Comput. Phys. 110:399): a fluid
 particle closer than r0 = CONTACT_RADIUS_IN_DX dx to a wall particle feels
     f = D [(r0/r)^12 - (r0/r)^4] (x_i - x_j) / r^2,   D = wall_repulsion c^2 [m^2/s^2].
@@ -68,7 +76,7 @@ CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacin
 @njit(parallel=True, cache=True, fastmath=True)
 def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass, volume,
                 p_over_rho2, density_excess, fluid_flag, rho_ref, nu, neighbours, count, h,
-                period_x, m11, m12, m21, m22, laplacian_weight, walls_only_push,
+                period_x, m11, m12, m21, m22, laplacian_weight, walls_only_push, local_wall,
                 gravity_x, gravity_z, sound_speed, diffusion_coef, alpha, xsph_coef,
                 contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
     """Rates of change for all non-wall particles among 0..n-1 (paper's method).
@@ -108,7 +116,9 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
         a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
         p_over_rho2_i = p_over_rho2[i]
         hydrostatic_i = rho_ref[i] * inv_c2
-        wall_side_i = (max(p[i], 0.0) if walls_only_push else p[i]) / (rho_i * rho_i)
+        p_i = p[i]
+        inv_rho_i2 = 1.0 / (rho_i * rho_i)
+        wall_side_i = (max(p_i, 0.0) if walls_only_push else p_i) * inv_rho_i2
         acc_x = 0.0
         acc_z = 0.0
         rate = 0.0
@@ -136,8 +146,12 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
             rate += mass_j * (du * cgx + dw * cgz)
             # pressure (Monaghan) and artificial viscosity; a wall pair sees wall_side_i
             own = p_over_rho2_i + (1.0 - fluid_j) * (wall_side_i - p_over_rho2_i)
+            # local_wall = 1: the wall particle's pressure extrapolated from particle i alone,
+            # p_w = max(p_i + rho_i g . (x_j - x_i), 0) (see the module docstring)
+            local = max(p_i + rho_i * (-(gravity_x * dx + gravity_z * dz)), 0.0) * inv_rho_i2
+            other = p_over_rho2[j] + (1.0 - fluid_j) * local_wall * (local - p_over_rho2[j])
             approach = min(du * dx + dw * dz, 0.0)
-            pressure = mass_j * (own + p_over_rho2[j]
+            pressure = mass_j * (own + other
                                  - viscosity_scale * approach * inv_r2 * inv_rho_mean)
             acc_x -= pressure * gx
             acc_z -= pressure * gz

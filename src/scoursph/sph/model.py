@@ -104,7 +104,8 @@ class Model:
         self.stress_divergence = self.numerics["viscous_operator"] == "stress_divergence"
         self.contact_radius = forces.CONTACT_RADIUS_IN_DX * scene.dx
         self.contact_coef = self.numerics["wall_repulsion"] * self.sound_speed ** 2
-        self.walls_only_push = self.numerics["wall_pressure"] == "push_only"
+        self.walls_only_push = self.numerics["wall_pressure"] in ("push_only", "local")
+        self.local_wall = 1.0 if self.numerics["wall_pressure"] == "local" else 0.0
         self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
         lean = self.numerics["method"] == "lean"
         renormalize = self.numerics["renormalization"] and not lean
@@ -186,7 +187,7 @@ class Model:
                            self.density_excess, self.fluid_flag, s.rho_ref, s.nu,
                            self.neighbours, self.count, self.h, self.period_x,
                            s.m11, s.m12, s.m21, s.m22, 0.0 if self.stress_divergence else 1.0,
-                           self.walls_only_push, *self.gravity,
+                           self.walls_only_push, self.local_wall, *self.gravity,
                            self.sound_speed, self.diffusion_coef,
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
                            self.contact_radius, self.contact_coef,
