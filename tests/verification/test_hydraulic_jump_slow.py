@@ -12,9 +12,20 @@ Tolerance 5 % (issue 4) on the median over the snapshots after the start-up (t >
 
 Diagnosis behind this layout (issue-4 note): in the 1.4 m domain at dx = 5 mm the momentum
 function int (p/rho + u^2) dz was conserved to 1-3 % from the inflow through the roller, and
-fell by 9 % over the last 0.4 m before the outlet, where the old downstream window sat.
+fell by 9 % over the last 0.4 m before the outlet, where the old downstream window sat; the
+one-sided renormalized viscous term (now pair-symmetric, sph/forces.py) acted as a bed
+friction under the eddy viscosity (-16 % over 1.4 m).
 
-Marked slow (about 45 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
+Measured (2026-12-15, this test, 22 min on 2 cores): median ratio 0.956 in the jump's frame
+(0.878-1.065 per snapshot; 25 snapshots), 0.935 in the fixed frame (which alone would miss
+5 %); toe after 4 s at 0.275-0.625 m (median 0.425), moving downstream at a median 0.05 m/s;
+tailgate outlet depth median 0.118 m; time-mean momentum function 0.1124 at the inflow and
+0.109-0.110 past the roller (-3 %). A measured remaining sink: the Adami wall pressure grows
+with the depth under the roller and pushes the water upstream with 1.7 % of the inflow
+momentum flux (numerics.wall_pressure = local removes it; not used here). Without the
+tailgate (outlet fixed at the Belanger depth) the jump ran upstream to the inlet in 5 s.
+
+Marked slow (about 22-37 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
 """
 import numpy as np
 import pytest
