@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from scoursph.post.depth import (belanger_ratio, depth_profile, jump_toe,
+from scoursph.post.depth import (belanger_ratio, depth_crossing, depth_profile, jump_toe,
                                  momentum_function_profile)
 from scoursph.post.sequent import toe_speed
 
@@ -48,3 +48,11 @@ def test_toe_speed_is_the_slope_of_a_moving_toe():
     toe = 0.4 - 0.05 * t
     assert toe_speed(t, toe, 1.5, 1.0) == pytest.approx(-0.05, rel=1e-9)
     assert np.isnan(toe_speed(t, toe, 10.0, 1.0))            # no samples near t = 10 s
+
+
+def test_depth_crossing_interpolates_between_bins():
+    centres = np.array([0.025, 0.075, 0.125, 0.175])
+    depth = np.array([0.03, 0.05, 0.09, 0.13])       # rises through 0.07 halfway 0.075 -> 0.125
+    assert depth_crossing(centres, depth, 0.07) == pytest.approx(0.1, abs=1e-15)
+    assert depth_crossing(centres, depth, 0.01) == pytest.approx(0.025)   # already deeper
+    assert np.isnan(depth_crossing(centres, depth, 0.2))

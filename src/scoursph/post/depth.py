@@ -50,6 +50,20 @@ def jump_toe(centres, depth, h1: float, h2: float) -> float:
     return first_deeper_than(centres, depth, 0.5 * (h1 + h2))
 
 
+def depth_crossing(centres, depth, threshold: float) -> float:
+    """x [m] where the depth first rises through threshold [m], interpolated linearly between
+    the bin centres on either side (the first centre if it is already deeper; NaN if none):
+    a position that moves continuously, not in steps of a bin."""
+    above = np.flatnonzero(depth > threshold)
+    if not above.size:
+        return float("nan")
+    k = above[0]
+    if k == 0 or not np.isfinite(depth[k - 1]):
+        return float(centres[k])
+    share = (threshold - depth[k - 1]) / (depth[k] - depth[k - 1])
+    return float(centres[k - 1] + share * (centres[k] - centres[k - 1]))
+
+
 def first_deeper_than(centres, depth, threshold: float) -> float:
     """First bin centre where the depth exceeds threshold [m] (NaN if none)."""
     above = np.flatnonzero(depth > threshold)

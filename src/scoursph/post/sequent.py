@@ -7,8 +7,10 @@ For each snapshot (t >= start_up) with a toe inside the domain:
            hydrostatic pressure lowers the momentum function over its last 0.4 m (measured
            at dx = 5 mm, see the issue-4 note);
   c        toe speed [m/s], positive downstream: slope of a straight-line fit of the toe
-           positions of the snapshots within the centred window toe_window [s] (the toe is
-           the first 0.05 m bin deeper than (h1 + h2) / 2, nominal depths).
+           positions of the snapshots within the centred window toe_window [s]; the toe is
+           where the depth profile (0.05 m bins) rises through (h1 + h2) / 2 (nominal depths),
+           interpolated between bins (a binned toe moves in 0.05 m steps, and its speed over
+           a 1 s window was off by 0.02 m/s, about 1 % in the ratio, on a synthetic jump).
 Belanger's h2/h1 = (sqrt(1 + 8 Fr^2) - 1) / 2 holds in the frame where the jump is at rest,
 so it is evaluated twice: with Fr1 = U1 / sqrt(g h1) (fixed frame, strictly valid only for a
 stationary toe) and with Fr1' = (U1 - c) / sqrt(g h1) (the jump's frame, the surge form of
@@ -21,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from scoursph.io import read_snapshot, snapshot_count
-from scoursph.post.depth import belanger_ratio, depth_profile, first_deeper_than
+from scoursph.post.depth import belanger_ratio, depth_crossing, depth_profile
 
 GRAVITY = 9.81        # m/s^2
 BIN_WIDTH = 0.05      # m
@@ -50,7 +52,7 @@ def sequent_depth_table(run, h1_nominal: float, h2_nominal: float, outlet_x: flo
         water = ds.kind.values == 0
         centres, depth, velocity = depth_profile(ds.x.values[water], ds.z.values[water],
                                                  ds.u.values[water], bins, 0.0, ds.dx)
-        toe = first_deeper_than(centres, depth, 0.5 * (h1_nominal + h2_nominal))
+        toe = depth_crossing(centres, depth, 0.5 * (h1_nominal + h2_nominal))
         snapshots.append((float(ds.attrs["time"]), toe, depth, velocity))
     times = [t for t, *_ in snapshots]
     toes = [toe for _, toe, *_ in snapshots]

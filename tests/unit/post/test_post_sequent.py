@@ -21,12 +21,19 @@ def column_lattice(x_start, x_end, depth, velocity):
     return x, z, np.full(x.size, velocity)
 
 
+RAMP = 0.15   # [m]: the depth rises linearly from h1 to h2 over this length, toe at its middle
+
+
 def write_run(path, times, h2):
     config = {"name": "synthetic_jump", "resolution": {"dx": DX, "h_over_dx": 1.5}}
     writer = SnapshotWriter(path, {"config": json.dumps(config)})
     for step, t in enumerate(times):
-        toe = 0.5 + SPEED * t
-        parts = [column_lattice(0.0, toe, H1, U1), column_lattice(toe, 2.0, h2, U1 * H1 / h2)]
+        start = 0.5 + SPEED * t - 0.5 * RAMP        # ramp start [m]
+        parts = [column_lattice(0.0, start, H1, U1)]
+        for x0 in np.arange(start, start + RAMP, DX):                  # one column per DX
+            depth = DX * round((H1 + (h2 - H1) * (x0 - start) / RAMP) / DX)
+            parts.append(column_lattice(x0 - DX / 2, x0 + DX / 2 - 1e-12, depth, U1 * H1 / depth))
+        parts.append(column_lattice(start + RAMP, 2.0, h2, U1 * H1 / h2))
         x, z, u = (np.concatenate(a) for a in zip(*parts))
         n = x.size
         writer.write(t, step, dict(x=x, z=z, u=u, w=np.zeros(n), rho=np.full(n, 1000.0),
@@ -45,10 +52,9 @@ def test_moving_jump_matches_belanger_in_its_own_frame(tmp_path):
     write_run(tmp_path, np.arange(0.0, 3.01, 0.25), h2)
     table = sequent_depth_table(tmp_path, H1, h2, 2.0, start_up=1.0)
     assert len(table) == 9                                   # t = 1.0 ... 3.0 s
-    # the toe is found in 0.05 m bins, so a 1 s window sees it step by 0 or 1 bin: single
-    # speeds are off by up to 0.06 m/s here, their median by 0.02 m/s (measured: -0.06 for
-    # -0.04), which moves the jump-frame ratio by about 1 % at Fr1 = 3.5
-    assert table.toe_speed_m_s.median() == pytest.approx(SPEED, abs=0.02)
+    # the toe (mid-depth crossing) is interpolated between 0.05 m bins; with the binned toe
+    # the median speed here was -0.06 m/s for -0.04 (about 1 % in the jump-frame ratio)
+    assert table.toe_speed_m_s.median() == pytest.approx(SPEED, abs=0.005)
     assert table.h1_m.to_numpy() == pytest.approx(H1, rel=1e-12)
     assert table.h2_m.to_numpy() == pytest.approx(h2, rel=1e-12)
     assert table.ratio_jump_frame.median() == pytest.approx(h2 / exact, rel=0.02)
