@@ -16,11 +16,15 @@ fell by 9 % over the last 0.4 m before the outlet, where the old downstream wind
 one-sided renormalized viscous term (now pair-symmetric, sph/forces.py) acted as a bed
 friction under the eddy viscosity (-16 % over 1.4 m).
 
-Measured (2026-12-15, this test, 22 min on 2 cores): median ratio 0.956 in the jump's frame
-(0.878-1.065 per snapshot; 25 snapshots), 0.935 in the fixed frame (which alone would miss
-5 %); toe after 4 s at 0.275-0.625 m (median 0.425), moving downstream at a median 0.05 m/s;
-tailgate outlet depth median 0.118 m; time-mean momentum function 0.1124 at the inflow and
-0.109-0.110 past the roller (-3 %). A measured remaining sink: the Adami wall pressure grows
+Measured (2026-12-15, this test, 22 min on 2 cores, toe binned at 0.05 m as before
+e10368e): median ratio 0.956 in the jump's frame (0.878-1.065 per snapshot; 25 snapshots),
+0.935 in the fixed frame (which alone would miss 5 %); toe after 4 s at 0.275-0.625 m, moving
+downstream at a median 0.05 m/s; tailgate outlet depth median 0.118 m; time-mean momentum
+function 0.1124 at the inflow and 0.109-0.110 past the roller (-3 %). A second run of the same
+scene (CLI, same settings) with the interpolated toe used now: 0.963 in the jump's frame
+(0.957 with the binned toe), 0.931 in the fixed frame; the domain drains from 222 to 190 kg/m
+over 4-10 s while the tailgate lowers the outlet, and the toe moves downstream (+0.05 m/s).
+A measured remaining sink: the Adami wall pressure grows
 with the depth under the roller and pushes the water upstream with 1.7 % of the inflow
 momentum flux (numerics.wall_pressure = local removes it; not used here). Without the
 tailgate (outlet fixed at the Belanger depth) the jump ran upstream to the inlet in 5 s.
