@@ -148,7 +148,8 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
             own = p_over_rho2_i + (1.0 - fluid_j) * (wall_side_i - p_over_rho2_i)
             # local_wall = 1: the wall particle's pressure extrapolated from particle i alone,
             # p_w = max(p_i + rho_i g . (x_j - x_i), 0) (see the module docstring)
-            local = max(p_i + rho_i * (-(gravity_x * dx + gravity_z * dz)), 0.0) * inv_rho_i2
+            head = -(gravity_x * dx + gravity_z * dz)     # g . (x_j - x_i) [m^2/s^2]
+            local = max(p_i + rho_i * head, 0.0) * inv_rho_i2
             other = p_over_rho2[j] + (1.0 - fluid_j) * local_wall * (local - p_over_rho2[j])
             approach = min(du * dx + dw * dz, 0.0)
             pressure = mass_j * (own + other
@@ -171,7 +172,7 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
             acc_x += laplacian * (u_i - u_grad[j])
             acc_z += laplacian * (w_i - w_grad[j])
             # density diffusion and XSPH, fluid neighbours only
-            hydrostatic = -hydrostatic_i * (gravity_x * dx + gravity_z * dz)
+            hydrostatic = hydrostatic_i * head
             excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
             rate += fluid_j * (diffusion_coef * 2.0 * (excess - hydrostatic)
                                * (-f * r2) * inv_r2 * volume_j)
