@@ -10,7 +10,7 @@ sound_speed: {velocity_scale: 1.98, mach: 0.1}  # sqrt(2 g 2a): largest surge sp
 materials:
   water: {phase: water, density: 1000.0, viscosity: 1.0e-6}
 fluid:
-  - {material: water, rectangle: [0.0, 0.0, 0.1, 0.2]}
+  - {material: water, rectangle: [0.0, 0.0, 0.1, 0.2], initial_pressure: released_at_x_max}
 walls:
   - {tank: [0.0, 0.0, 0.8, 0.4], open_top: true}
 numerics: {method: paper, xsph: 0.01, density_diffusion: 0.1, wall_slip: free_slip}

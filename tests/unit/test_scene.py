@@ -42,3 +42,13 @@ def test_every_shipped_scene_is_valid():
     for path in sorted(SCENES.glob("*.yaml")):
         scene = load_scene(path)
         assert scene.h == pytest.approx(scene.dx * scene.config["resolution"]["h_over_dx"])
+
+
+def test_released_start_needs_a_rectangle(tmp_path):
+    text = (SCENES / "dam_break.yaml").read_text()
+    bad = tmp_path / "polygon_column.yaml"
+    bad.write_text(text.replace("rectangle: [0.0, 0.0, 0.1, 0.2]",
+                                "polygon: [[0.0, 0.0], [0.1, 0.0], [0.1, 0.2], [0.0, 0.2]]"))
+    with pytest.raises(SceneError, match="'fluid.0.initial_pressure' = 'released_at_x_max' "
+                                         "needs a 'rectangle' block"):
+        load_scene(bad)

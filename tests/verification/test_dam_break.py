@@ -6,16 +6,19 @@ References (data/reference/, transcribed there with their sources):
 
 Issue 2 targets: front RMS relative error <= 12 % and no point > 18 % for T <= 2.5; residual
 height within 10 % of Martin & Moyce up to tau = 1.5. Measured with the paper's method at 40
-particles across a (free-slip walls, no artificial viscosity, wall contact force on):
-- front: RMS 12.7 % against Martin & Moyce (target 12 %: not met), 10.3 % against Koshizuka &
-  Oka; max 16.0 % and 16.6 % (target 18 %: met). (12.4 % / 9.7 %, max 16.0 % / 14.5 %,
-  before the viscous term was made momentum-conserving and the force loop vectorised.) Before the wall contact force (forces.py),
-  tip particles in tension sank into the bed and the front ran 14-16 % RMS ahead (max 21-23 %).
-- residual height: the two particle columns next to the back wall drain too fast early
-  (-35 % at tau = 0.77; not met), within 16 % for tau >= 1.
-The RMS and height bounds asserted below are the measured performance with a small margin,
-NOT the issue's targets; the gap is reported in the issue note. Do not add dissipation to
-close it.
+particles across a (free-slip walls, no artificial viscosity, wall contact force on), the column
+starting from the incompressible pressure field at the instant of release (scene.release):
+- residual height: within 9.3 % for tau <= 1.5 (target met). From a hydrostatic start the
+  released face sent a rarefaction that reflected off the back wall as a 9 kPa tension (four
+  times rho g 2a) and tore the two particle columns next to the wall off it: -35 % at
+  tau = 0.77.
+- front: RMS 15.4 % against Martin & Moyce, 12.7 % against Koshizuka & Oka (target 12 %: not
+  met); max 20.2 % and 18.8 % (target 18 %: not met). The solver runs ahead of both data sets,
+  most at T = 0.8-1.5, and further the closer it gets to incompressible flow: 17.5 % / 14.7 %
+  RMS at 80 across, 19.8 % / 16.6 % at Mach 0.05. (From the hydrostatic start the front was
+  12.7 % / 10.3 % RMS: the spurious early tension held the column back.)
+The RMS and max bounds asserted below are the measured performance with a small margin, NOT
+the issue's targets; the gap is reported in the issue note. Do not add dissipation to close it.
 """
 import numpy as np
 import pandas as pd
@@ -56,8 +59,8 @@ def test_surge_front_against_experiments(series_40, name, verification_dir):
     errors = front_errors(series_40, name)
     rms = float(np.sqrt(np.mean(errors**2)))
     print(f"{name}: front RMS {rms:.3f}, max {np.abs(errors).max():.3f}, signed {errors.round(3)}")
-    assert rms <= 0.13          # measured 0.127 / 0.103; issue target 0.12 (MM: not met)
-    assert np.abs(errors).max() <= 0.18   # issue target; measured 0.160 / 0.166
+    assert rms <= 0.16          # measured 0.154 / 0.127; issue target 0.12 (not met)
+    assert np.abs(errors).max() <= 0.21   # measured 0.202 / 0.188; issue target 0.18 (not met)
     assert np.mean(errors) > 0  # the weakly compressible inviscid solver runs ahead
 
 
@@ -65,8 +68,9 @@ def test_residual_height_against_martin_moyce(series_40, verification_dir):
     data = reference("martin_moyce_1952_residual_height_table6.csv")
     data = data[data["tau"] <= series_40["tau"].max()]
     errors = relative_errors(series_40["tau"], series_40["H"], data["tau"], data["H"])
-    late = data["tau"].to_numpy() >= 1.0
+    early = data["tau"].to_numpy() <= 1.5
     print("residual height error by tau:", dict(zip(data["tau"], errors.round(3))))
-    assert np.abs(errors[late]).max() <= 0.20   # measured <= 0.16 for tau >= 1 (target 0.10)
+    assert np.abs(errors[early]).max() <= 0.10   # issue target; measured 0.093 (tau = 1.46)
+    assert np.abs(errors).max() <= 0.15          # tau <= 2.3 (end of run); measured 0.093
     plot_dam_break_validation(series_40, REFERENCE, verification_dir / "dam_break_front_and_height.png",
                               "scoursph, a/dx = 40", "dam_break", "tests (a/dx = 40)")

@@ -15,6 +15,7 @@ from scipy.spatial import cKDTree
 
 from .lattice import (lattice_indices_below_polyline, lattice_indices_in_polygon, remove_indices, shape_vertices,
                       tank_rectangles, unique_indices, rectangle_vertices, wall_layer_count)
+from .release import released_column_pressure
 from .scene import Scene
 
 KIND_FLUID, KIND_WALL = 0, 1
@@ -55,9 +56,12 @@ def initial_columns(scene: Scene) -> dict:
         taken = unique_indices([taken, indices])
         x = (indices[:, 0] + 0.5) * dx
         z = (indices[:, 1] + 0.5) * dx
-        if block.get("initial_pressure", "hydrostatic") == "hydrostatic" and len(z):
+        start = block.get("initial_pressure", "hydrostatic")
+        if start == "hydrostatic" and len(z):
             surface = block.get("surface_level", float(shape_vertices(block)[:, 1].max()))
             pressure = material.density * g * np.maximum(surface - z, 0.0)
+        elif start in RELEASED_FACES and len(z):
+            pressure = _released_pressure(block, x, z, material.density, g)
         else:
             pressure = np.zeros_like(z)
         rho = material.density + pressure / c2
@@ -67,8 +71,7 @@ def initial_columns(scene: Scene) -> dict:
             rho_ref=np.full_like(x, material.density), nu_ref=np.full_like(x, material.viscosity),
             kind=np.full(len(x), KIND_FLUID, dtype=np.int8),
             phase=np.full(len(x), PHASE_CODES[material.phase], dtype=np.int8),
-            hydrostatic=np.full(len(x), block.get("initial_pressure", "hydrostatic")
-                                == "hydrostatic")))
+            hydrostatic=np.full(len(x), start == "hydrostatic")))
     has_sediment = any(m.phase == "sediment" for m in scene.materials.values())
     if has_sediment and parts:
         _start_from_column_weight(parts, dx, g, c2)
@@ -90,6 +93,17 @@ def initial_columns(scene: Scene) -> dict:
     columns = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
     columns.pop("hydrostatic")
     return columns
+
+
+RELEASED_FACES = ("released_at_x_max", "released_at_x_min")
+
+
+def _released_pressure(block: dict, x, z, density: float, g: float) -> np.ndarray:
+    """initial_pressure = released_at_x_max / _x_min: the t = 0+ field of a rectangular column
+    whose face at x_max (x_min) is released, the opposite face held by a wall (``release``)."""
+    x0, z0, x1, z1 = block["rectangle"]
+    from_wall = x - x0 if block["initial_pressure"] == "released_at_x_max" else x1 - x
+    return released_column_pressure(from_wall, z - z0, x1 - x0, z1 - z0, density, g)
 
 
 def _start_from_column_weight(parts: list, dx: float, g: float, c2: float) -> None:

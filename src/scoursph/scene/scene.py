@@ -169,6 +169,9 @@ def _check_consistency(config: dict) -> None:
         if block["material"] not in config["materials"]:
             raise SceneError(f"'fluid.{i}.material' = {block['material']!r} is not a declared "
                              f"material (declared: {', '.join(names)})")
+        if str(block.get("initial_pressure", "")).startswith("released") and "rectangle" not in block:
+            raise SceneError(f"'fluid.{i}.initial_pressure' = {block['initial_pressure']!r} "
+                             f"needs a 'rectangle' block (allowed for a polygon: hydrostatic, zero)")
     for name, m in config["materials"].items():
         if m["phase"] == "water" and "viscosity" not in m:
             raise SceneError(f"missing key 'materials.{name}.viscosity' (water needs a "

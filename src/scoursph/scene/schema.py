@@ -57,7 +57,11 @@ FLUID_BLOCK = {
         "rectangle": RECTANGLE,
         "polygon": POLYGON,
         "velocity": {**POINT, "description": "initial velocity [m/s]"},
-        "initial_pressure": {"enum": ["hydrostatic", "zero"]},
+        "initial_pressure": {"enum": ["hydrostatic", "zero", "released_at_x_max",
+                                      "released_at_x_min"],
+                             "description": "hydrostatic; zero; or, for a rectangle against a "
+                                            "wall, the incompressible field at the instant its "
+                                            "face at x_max (x_min) is released (dam break)"},
         "surface_level": {**NUMBER, "description": "free surface for the hydrostatic start [m]"},
     },
 }
