@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from scoursph.sph.correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
-from scoursph.sph.neighbours import build_neighbour_list
+from scoursph.sph.neighbours import allocate_neighbour_table, build_neighbour_list
 
 
 def block(nx, nz, dx, jitter, seed=0):
@@ -18,8 +18,7 @@ def sweep(x, z, dx, h, u, w, min_determinant):
     n = len(x)
     ncx = int(x.max() / (2 * h)) + 1
     ncz = int(z.max() / (2 * h)) + 1
-    nb = np.zeros((n, 80), dtype=np.int32)
-    cnt = np.zeros(n, dtype=np.int32)
+    nb, cnt = allocate_neighbour_table(n, 80)
     build_neighbour_list(x, z, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz, 2 * h, 0.0, nb, cnt)
     out = {k: np.zeros(n) for k in ("m11", "m12", "m21", "m22", "dudx", "dudz", "dwdx", "dwdz")}
     volume = np.full(n, dx * dx)

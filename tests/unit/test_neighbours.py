@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from scoursph.sph.neighbours import (build_neighbour_list, cell_sort_order,
+from scoursph.sph.neighbours import (allocate_neighbour_table, build_neighbour_list, cell_sort_order,
                                      max_neighbours_for)
 
 
@@ -24,8 +24,7 @@ def test_neighbour_list_equals_brute_force(period):
     z = rng.uniform(0.0, 0.5, n)
     ncx, ncz = int(1.0 / radius), int(0.5 / radius)
     width = 80
-    neighbours = np.zeros((n, width), dtype=np.int32)
-    count = np.zeros(n, dtype=np.int32)
+    neighbours, count = allocate_neighbour_table(n, width)
     largest = build_neighbour_list(x, z, n, 0.0, 0.0, 1.0 / ncx, 0.5 / ncz, ncx, ncz, radius,
                                    period, neighbours, count)
     assert largest <= width

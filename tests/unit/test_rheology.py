@@ -10,7 +10,7 @@ from scoursph.sph import rheology
 from scoursph.sph.forces import force_sweep
 from scoursph.sph.granular import GranularPhase
 from scoursph.sph.model import Model, build_components, state_from_columns
-from scoursph.sph.neighbours import build_neighbour_list
+from scoursph.sph.neighbours import allocate_neighbour_table, build_neighbour_list
 
 C1, C2, C3 = 0.3, 0.6, 0.99          # paper Sect. 2 (Ulrich et al. 2013)
 EDDY, ETA_S, ETA_MC = 1.0e-4, 3.0e-3, 8.0e-3
@@ -77,8 +77,7 @@ def interface_lattice(nx=24, nz=24, dx=0.01, h=0.015, rho_water=1000.0, rho_sed=
     phase = (z < 0.5 * nz * dx).astype(np.int8)
     rho_ref = np.where(phase == 1, rho_sed, rho_water)
     n = len(x)
-    nb = np.zeros((n, 80), dtype=np.int32)
-    cnt = np.zeros(n, dtype=np.int32)
+    nb, cnt = allocate_neighbour_table(n, 80)
     build_neighbour_list(x, z, n, 0.0, 0.0, 2 * h, 2 * h, int(nx * dx / (2 * h)) + 1,
                          int(nz * dx / (2 * h)) + 1, 2 * h, 0.0, nb, cnt)
     return x, z, phase, rho_ref, nb, cnt

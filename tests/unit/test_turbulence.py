@@ -5,7 +5,7 @@ import pytest
 from scoursph.io import read_log
 from scoursph.run import run_scene
 from scoursph.scene import scene_from_dict
-from scoursph.sph.neighbours import build_neighbour_list
+from scoursph.sph.neighbours import allocate_neighbour_table, build_neighbour_list
 from scoursph.sph.turbulence import turbulence_sweep
 
 C_EPS2 = 1.92
@@ -50,8 +50,7 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     z = (kk.ravel() + 0.5) * dx
     n = x.size
     k = 1.0 + 0.5 * np.sin(2 * np.pi * x / length)
-    nb = np.zeros((n, 80), dtype=np.int32)
-    cnt = np.zeros(n, dtype=np.int32)
+    nb, cnt = allocate_neighbour_table(n, 80)
     ncx = int(length / (2 * h))
     build_neighbour_list(x, z, n, 0.0, 0.0, length / ncx, 2 * h, ncx, 3, 2 * h, length, nb, cnt)
     ones, zeros = np.ones(n), np.zeros(n)

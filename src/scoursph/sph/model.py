@@ -23,8 +23,8 @@ import numpy as np
 
 from . import eos, forces, integrator, timestep, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
-from .neighbours import (NeighbourOverflow, build_neighbour_list, cell_sort_order,
-                         max_displacement, max_neighbours_for)
+from .neighbours import (NeighbourOverflow, allocate_neighbour_table, build_neighbour_list,
+                         cell_sort_order, max_displacement, max_neighbours_for)
 from .open_boundaries import InflowBuffer, OutflowBuffer
 from .state import KIND_FLUID, KIND_WALL, ParticleState
 from .turbulence import KEpsilonTurbulence
@@ -89,8 +89,7 @@ class Model:
         self.grid = CellGrid(scene.domain, self.search_radius, self.period_x)
         width = max_neighbours_for(scene.config["resolution"]["h_over_dx"] * self.search_radius
                                    / (2.0 * self.h))
-        self.neighbours = np.zeros((capacity, width), dtype=np.int32)
-        self.count = np.zeros(capacity, dtype=np.int32)
+        self.neighbours, self.count = allocate_neighbour_table(capacity, width)
         self.x_at_build = np.zeros(capacity)
         self.z_at_build = np.zeros(capacity)
         self.layout_at_build = -1
