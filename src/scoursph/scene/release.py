@@ -27,11 +27,13 @@ def released_column_pressure(distance_from_wall, height_above_bed, width, height
                              gravity):
     """p(x, z) above for points of the column; width a and height H [m], density [kg/m^3],
     gravity g [m/s^2] (magnitude). Returns Pa, clipped at zero."""
-    x = np.asarray(distance_from_wall, dtype=float)[..., None]
-    z = np.asarray(height_above_bed, dtype=float)[..., None]
-    k = (2.0 * np.arange(TERMS) + 1.0) * np.pi / (2.0 * height)
-    # cosh(k x) / cosh(k a) without overflow
-    ratio = np.exp(k * (x - width)) * (1.0 + np.exp(-2.0 * k * x)) / (1.0 + np.exp(-2.0 * k * width))
-    series = np.sum(np.cos(k * z) * ratio / k**2, axis=-1)
-    pressure = density * gravity * ((height - z[..., 0]) - 2.0 / height * series)
+    x = np.asarray(distance_from_wall, dtype=float)
+    z = np.asarray(height_above_bed, dtype=float)
+    series = np.zeros(np.broadcast(x, z).shape)
+    for n in range(TERMS):     # term by term: memory of one field, not TERMS of them
+        k = (2 * n + 1) * np.pi / (2.0 * height)
+        # cosh(k x) / cosh(k a) without overflow
+        ratio = np.exp(k * (x - width)) * (1.0 + np.exp(-2.0 * k * x)) / (1.0 + np.exp(-2.0 * k * width))
+        series += np.cos(k * z) * ratio / k**2
+    pressure = density * gravity * ((height - z) - 2.0 / height * series)
     return np.maximum(pressure, 0.0)
