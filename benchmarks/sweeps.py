@@ -57,8 +57,9 @@ def main():
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(
             n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, m.neighbours,
-            m.count, h, m.period_x, *m.gravity, c, m.slip_sign, m.walls_only_push,
-            s.u_grad, s.w_grad, s.u_mirror, s.w_mirror), int(count[wall].sum())),
+            m.moving_count, h, m.period_x, *m.gravity, c, m.slip_sign, m.walls_only_push,
+            s.u_grad, s.w_grad, s.u_mirror, s.w_mirror),
+            int(m.moving_count[:n][wall].sum())),
         "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s), int(count.sum())),
         "forces (continuity, momentum, XSPH)": (lambda: m.sweep_forces(s), moving_pairs),
     }

@@ -18,8 +18,8 @@ def sweep(x, z, dx, h, u, w, min_determinant):
     n = len(x)
     ncx = int(x.max() / (2 * h)) + 1
     ncz = int(z.max() / (2 * h)) + 1
-    nb, cnt = allocate_neighbour_table(n, 80)
-    build_neighbour_list(x, z, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz, 2 * h, 0.0, nb, cnt)
+    nb, cnt, moving = allocate_neighbour_table(n, 80)
+    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz, 2 * h, 0.0, nb, cnt, moving)
     out = {k: np.zeros(n) for k in ("m11", "m12", "m21", "m22", "dudx", "dudz", "dwdx", "dwdz")}
     volume = np.full(n, dx * dx)
     geometry_sweep(n, x, z, volume, u, w, nb, cnt, h, 0.0, min_determinant, *out.values())

@@ -24,13 +24,17 @@ def test_neighbour_list_equals_brute_force(period):
     z = rng.uniform(0.0, 0.5, n)
     ncx, ncz = int(1.0 / radius), int(0.5 / radius)
     width = 80
-    neighbours, count = allocate_neighbour_table(n, width)
-    largest = build_neighbour_list(x, z, n, 0.0, 0.0, 1.0 / ncx, 0.5 / ncz, ncx, ncz, radius,
-                                   period, neighbours, count)
+    kind = (rng.uniform(size=n) < 0.3).astype(np.int8)     # 1: wall, 0: fluid
+    neighbours, count, moving_count = allocate_neighbour_table(n, width)
+    largest = build_neighbour_list(x, z, kind, 1, n, 0.0, 0.0, 1.0 / ncx, 0.5 / ncz, ncx, ncz,
+                                   radius, period, neighbours, count, moving_count)
     assert largest <= width
     expected = brute_force(x, z, radius, period)
     for i in range(n):
-        assert set(neighbours[i, :count[i]]) == expected[i]
+        row = neighbours[i, :count[i]]
+        assert len(row) == len(expected[i]) and set(row) == expected[i]
+        # the moving (non-wall) neighbours first, then the walls
+        assert np.all(kind[row[:moving_count[i]]] == 0) and np.all(kind[row[moving_count[i]:]] == 1)
 
 
 def test_cell_sort_is_a_permutation_grouping_cells():

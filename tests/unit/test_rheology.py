@@ -77,9 +77,10 @@ def interface_lattice(nx=24, nz=24, dx=0.01, h=0.015, rho_water=1000.0, rho_sed=
     phase = (z < 0.5 * nz * dx).astype(np.int8)
     rho_ref = np.where(phase == 1, rho_sed, rho_water)
     n = len(x)
-    nb, cnt = allocate_neighbour_table(n, 80)
-    build_neighbour_list(x, z, n, 0.0, 0.0, 2 * h, 2 * h, int(nx * dx / (2 * h)) + 1,
-                         int(nz * dx / (2 * h)) + 1, 2 * h, 0.0, nb, cnt)
+    nb, cnt, moving = allocate_neighbour_table(n, 80)
+    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h,
+                         int(nx * dx / (2 * h)) + 1, int(nz * dx / (2 * h)) + 1, 2 * h, 0.0,
+                         nb, cnt, moving)
     return x, z, phase, rho_ref, nb, cnt
 
 
@@ -121,7 +122,7 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     out = [np.zeros(n) for _ in range(5)]
     args = (n, x, z, zero, zero, zero, zero, zero, zero, rho, np.full(n, p0), mass, mass / rho,
             p0 / rho**2, rho - rho_ref, one, rho_ref,
-            zero, nb, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,
+            zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
             0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, *out)
     force_sweep(*args)
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)

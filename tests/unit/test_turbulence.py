@@ -50,14 +50,15 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     z = (kk.ravel() + 0.5) * dx
     n = x.size
     k = 1.0 + 0.5 * np.sin(2 * np.pi * x / length)
-    nb, cnt = allocate_neighbour_table(n, 80)
+    nb, cnt, moving = allocate_neighbour_table(n, 80)
     ncx = int(length / (2 * h))
-    build_neighbour_list(x, z, n, 0.0, 0.0, length / ncx, 2 * h, ncx, 3, 2 * h, length, nb, cnt)
+    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, length / ncx, 2 * h, ncx, 3,
+                         2 * h, length, nb, cnt, moving)
     ones, zeros = np.ones(n), np.zeros(n)
     dk, deps = np.zeros(n), np.zeros(n)
     kind = np.zeros(n, dtype=np.int8)
     turbulence_sweep(n, x, z, np.full(n, dx * dx), k, np.full(n, 1e-12), np.full(n, nu), kind,
-                     0, ones, nb, cnt, h, dx, length, ones, zeros, zeros, ones, zeros, zeros, zeros,
+                     0, nb, cnt, moving, h, dx, length, ones, zeros, zeros, ones, zeros, zeros, zeros,
                      zeros, 0.09, 1.0, 1.3, 1.44, 1.92, False, dk, deps, np.zeros(n))
     interior = (z > 3 * dx) & (z < 9 * dx)       # full kernel support in z
     expected = -nu * (2 * np.pi / length) ** 2 * (k - 1.0)

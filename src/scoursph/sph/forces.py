@@ -73,12 +73,33 @@ from .neighbours import pair_offset
 CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacings
 
 
+@njit(inline="always", cache=True)
+def pair_kernel(x, z, i, j, period_x, h):
+    """Separation (dx, dz) = x_i - x_j [m], r^2 [m^2], r [m], f = (dW/dr)/r [1/m^4] and the
+    raw kernel gradient grad W_ij = f (dx, dz) [1/m^3] of one pair."""
+    dx, dz = pair_offset(x, z, i, j, period_x)
+    r2 = dx * dx + dz * dz
+    r = r2 ** 0.5
+    f = wendland_c2_dw_over_r(r, h)
+    return dx, dz, r2, r, f, f * dx, f * dz
+
+
+@njit(inline="always", cache=True)
+def viscous_coefficient(mass_j, inv_rho_mean, nu_i, nu_j, a11, a12, a21, a22, m11_j, m12_j,
+                        m21_j, m22_j, dx, dz, gx, gz, inv_r2):
+    """(m_j / rho_ij) (nu_i + nu_j) (x_ij . G_ij) / (r^2 + 0.01 h^2) with the pair-symmetric
+    G_ij = 1/2 (M_i + M_j) grad W_ij (the Laplacian viscous term, module docstring). [1/s]"""
+    sgx, sgz = renormalized(0.5 * (a11 + m11_j), 0.5 * (a12 + m12_j),
+                            0.5 * (a21 + m21_j), 0.5 * (a22 + m22_j), gx, gz)
+    return mass_j * inv_rho_mean * (nu_i + nu_j) * (dx * sgx + dz * sgz) * inv_r2
+
+
 @njit(parallel=True, cache=True, fastmath=True)
 def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass, volume,
-                p_over_rho2, density_excess, fluid_flag, rho_ref, nu, neighbours, count, h,
-                period_x, m11, m12, m21, m22, laplacian_weight, walls_only_push, local_wall,
-                gravity_x, gravity_z, sound_speed, diffusion_coef, alpha, xsph_coef,
-                contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
+                p_over_rho2, density_excess, fluid_flag, rho_ref, nu, neighbours, count,
+                moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
+                walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
+                alpha, xsph_coef, contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
     """Rates of change for all non-wall particles among 0..n-1 (paper's method).
 
     laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
@@ -89,10 +110,11 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
     D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume, p_over_rho2,
     density_excess and fluid_flag are precomputed per particle (``pair_inputs``).
 
-    The pair loop has no data-dependent branch (wall pairs select their terms arithmetically
-    with fluid_flag, the contact force with a radius that makes it exactly zero beyond r0), so
-    that the compiler vectorises it with gathers; a branch on an int8 kind[j] stopped that
-    (measured: 1.3x on one thread, benchmarks/sweeps.py).
+    Two pair loops per particle, over the rows' two parts (``build_neighbour_list``): the
+    moving neighbours, with density diffusion and XSPH, and the wall neighbours, with the
+    mirror and ghost velocities, the walls-only-push pressure and the contact force. Neither
+    loop has a data-dependent branch (the contact force uses a radius that makes it exactly
+    zero beyond r0), so the compiler vectorises both with gathers.
     """
     eps2 = 0.01 * h * h
     support2 = 4.0 * h * h
@@ -124,61 +146,67 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
         rate = 0.0
         smooth_u = 0.0
         smooth_w = 0.0
-        for k in range(count[i]):
+        for k in range(moving_count[i]):          # moving neighbours
             j = neighbours[i, k]
-            dx, dz = pair_offset(x, z, i, j, period_x)
-            r2 = dx * dx + dz * dz
+            dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
             if r2 >= support2:     # Verlet-list entry beyond the kernel support
                 continue
-            r = r2 ** 0.5
-            f = wendland_c2_dw_over_r(r, h)
-            gx = f * dx
-            gz = f * dz
             cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
             mass_j = mass[j]
-            volume_j = volume[j]
-            rho_j = rho[j]
-            fluid_j = fluid_flag[j]
-            du = u_i - u_mirror[j]
+            du = u_i - u[j]
+            dw = w_i - w[j]
+            inv_r2 = 1.0 / (r2 + eps2)
+            inv_rho_mean = 2.0 / (rho_i + rho[j])
+            rate += mass_j * (du * cgx + dw * cgz)
+            # pressure (Monaghan) and artificial viscosity
+            approach = min(du * dx + dw * dz, 0.0)
+            pressure = mass_j * (p_over_rho2_i + p_over_rho2[j]
+                                 - viscosity_scale * approach * inv_r2 * inv_rho_mean)
+            # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
+            laplacian = laplacian_weight * viscous_coefficient(
+                mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
+                m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
+            acc_x += laplacian * du - pressure * gx
+            acc_z += laplacian * dw - pressure * gz
+            # density diffusion with the hydrostatic correction, and XSPH
+            hydrostatic = hydrostatic_i * -(gravity_x * dx + gravity_z * dz)
+            excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
+            rate += (diffusion_coef * 2.0 * (excess - hydrostatic)
+                     * (-f * r2) * inv_r2 * volume[j])
+            weight = mass_j * inv_rho_mean * wendland_c2(r, h)
+            smooth_u -= du * weight
+            smooth_w -= dw * weight
+        for k in range(moving_count[i], count[i]):  # wall neighbours
+            j = neighbours[i, k]
+            dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
+            if r2 >= support2:
+                continue
+            cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
+            mass_j = mass[j]
+            du = u_i - u_mirror[j]     # the wall's mirror velocity (continuity, ``walls``)
             dw = w_i - w_mirror[j]
             inv_r2 = 1.0 / (r2 + eps2)
-            inv_rho_mean = 2.0 / (rho_i + rho_j)
+            inv_rho_mean = 2.0 / (rho_i + rho[j])
             rate += mass_j * (du * cgx + dw * cgz)
-            # pressure (Monaghan) and artificial viscosity; a wall pair sees wall_side_i
-            own = p_over_rho2_i + (1.0 - fluid_j) * (wall_side_i - p_over_rho2_i)
             # local_wall = 1: the wall particle's pressure extrapolated from particle i alone,
             # p_w = max(p_i + rho_i g . (x_j - x_i), 0) (see the module docstring)
             head = -(gravity_x * dx + gravity_z * dz)     # g . (x_j - x_i) [m^2/s^2]
             local = max(p_i + rho_i * head, 0.0) * inv_rho_i2
-            other = p_over_rho2[j] + (1.0 - fluid_j) * local_wall * (local - p_over_rho2[j])
+            other = p_over_rho2[j] + local_wall * (local - p_over_rho2[j])
             approach = min(du * dx + dw * dz, 0.0)
-            pressure = mass_j * (own + other
+            pressure = mass_j * (wall_side_i + other
                                  - viscosity_scale * approach * inv_r2 * inv_rho_mean)
-            acc_x -= pressure * gx
-            acc_z -= pressure * gz
             # wall contact: r_c = r where it acts, r0 elsewhere (there the bracket is 0)
-            r2_contact = r2 if (fluid_j == 0.0 and r2 < contact2) else contact2
+            r2_contact = min(r2, contact2)
             inv_contact = 1.0 / r2_contact
             ratio4 = (contact2 * inv_contact) ** 2
             push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) * inv_contact
-            acc_x += push * dx
-            acc_z += push * dz
-            # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator),
-            # pair-symmetric: 1/2 (M_i + M_j) grad W and m_j / rho_ij (momentum-conserving)
-            sgx, sgz = renormalized(0.5 * (a11 + m11[j]), 0.5 * (a12 + m12[j]),
-                                    0.5 * (a21 + m21[j]), 0.5 * (a22 + m22[j]), gx, gz)
-            laplacian = (laplacian_weight * mass_j * inv_rho_mean * (nu_i + nu[j])
-                         * (dx * sgx + dz * sgz) * inv_r2)
-            acc_x += laplacian * (u_i - u_grad[j])
-            acc_z += laplacian * (w_i - w_grad[j])
-            # density diffusion and XSPH, fluid neighbours only
-            hydrostatic = hydrostatic_i * head
-            excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
-            rate += fluid_j * (diffusion_coef * 2.0 * (excess - hydrostatic)
-                               * (-f * r2) * inv_r2 * volume_j)
-            weight = fluid_j * mass_j * inv_rho_mean * wendland_c2(r, h)
-            smooth_u -= du * weight       # (u_j - u_i) W: u_mirror = u for fluid j
-            smooth_w -= dw * weight
+            # viscous Laplacian against the wall's ghost velocity (no-slip or free-slip)
+            laplacian = laplacian_weight * viscous_coefficient(
+                mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
+                m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
+            acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * dx
+            acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * dz
         ax[i] = acc_x + gravity_x
         az[i] = acc_z + gravity_z
         drho[i] = rate

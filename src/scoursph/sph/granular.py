@@ -51,7 +51,7 @@ class GranularPhase:
     def after_geometry(self, model, s) -> None:
         self._ensure_capacity(s.capacity)
         rheology.concentration_sweep(s.n, s.x, s.z, model.volume, s.phase, s.kind,
-                                     PHASE_SEDIMENT, KIND_WALL, model.neighbours, model.count,
+                                     PHASE_SEDIMENT, KIND_WALL, model.neighbours, model.moving_count,
                                      model.h, model.period_x, s.conc)
 
     def viscosity(self, model, s) -> None:

@@ -89,7 +89,7 @@ class Model:
         self.grid = CellGrid(scene.domain, self.search_radius, self.period_x)
         width = max_neighbours_for(scene.config["resolution"]["h_over_dx"] * self.search_radius
                                    / (2.0 * self.h))
-        self.neighbours, self.count = allocate_neighbour_table(capacity, width)
+        self.neighbours, self.count, self.moving_count = allocate_neighbour_table(capacity, width)
         self.x_at_build = np.zeros(capacity)
         self.z_at_build = np.zeros(capacity)
         self.layout_at_build = -1
@@ -134,8 +134,9 @@ class Model:
                 and max_displacement(n, s.x, s.z, self.x_at_build, self.z_at_build)
                 < 0.5 * self.skin):
             return
-        largest = build_neighbour_list(s.x, s.z, n, *self.grid.args(), self.search_radius,
-                                       self.period_x, self.neighbours, self.count)
+        largest = build_neighbour_list(s.x, s.z, s.kind, KIND_WALL, n, *self.grid.args(),
+                                       self.search_radius, self.period_x, self.neighbours,
+                                       self.count, self.moving_count)
         self.x_at_build[:n] = s.x[:n]
         self.z_at_build[:n] = s.z[:n]
         self.layout_at_build = s.layout
@@ -165,7 +166,7 @@ class Model:
         n = s.n
         eos.pressure_from_density(n, s.rho, s.rho_ref, s.kind, KIND_WALL, self.sound_speed, s.p)
         walls.wall_sweep(n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL,
-                         self.neighbours, self.count, self.h, self.period_x, *self.gravity,
+                         self.neighbours, self.moving_count, self.h, self.period_x, *self.gravity,
                          self.sound_speed, self.slip_sign, self.walls_only_push,
                          s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
         forces.pair_inputs(n, s.mass, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, self.volume,
@@ -184,7 +185,7 @@ class Model:
         forces.force_sweep(n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror,
                            s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
                            self.density_excess, self.fluid_flag, s.rho_ref, s.nu,
-                           self.neighbours, self.count, self.h, self.period_x,
+                           self.neighbours, self.count, self.moving_count, self.h, self.period_x,
                            s.m11, s.m12, s.m21, s.m22, 0.0 if self.stress_divergence else 1.0,
                            self.walls_only_push, self.local_wall, *self.gravity,
                            self.sound_speed, self.diffusion_coef,

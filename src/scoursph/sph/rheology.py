@@ -77,19 +77,18 @@ def blended_viscosity(c, eddy, eta_s, eta_mc, c1, c2, c3):
 
 @njit(parallel=True, cache=True, fastmath=True)
 def concentration_sweep(n, x, z, volume, phase, kind, granular_phase, wall_kind,
-                        neighbours, count, h, period_x, conc):
+                        neighbours, moving_count, h, period_x, conc):
     """Eq. 3 for particles 0..n-1: c_i = sum_granular V_j W_ij / sum_all V_j W_ij [-]
-    (the kernel renormalized by its Shepard sum; wall particles left out; 0 on walls)."""
+    (the kernel renormalized by its Shepard sum; over the moving neighbours, listed first in
+    each row, so wall particles are left out; 0 on walls)."""
     for i in prange(n):
         if kind[i] == wall_kind:
             conc[i] = 0.0
             continue
         granular = 0.0
         total = 0.0
-        for k in range(count[i]):
+        for k in range(moving_count[i]):
             j = neighbours[i, k]
-            if kind[j] == wall_kind:
-                continue
             dx, dz = pair_offset(x, z, i, j, period_x)
             weight = volume[j] * wendland_c2((dx * dx + dz * dz) ** 0.5, h)
             total += weight

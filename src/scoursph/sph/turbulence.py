@@ -52,15 +52,15 @@ def eddy_viscosity(n, k, eps, c_mu, kind, moving_kind, nu):
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, fluid_flag, neighbours,
-                     count, h, dx_lattice, period_x, m11, m12, m21, m22,
+def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, neighbours, count,
+                     moving_count, h, dx_lattice, period_x, m11, m12, m21, m22,
                      dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2,
                      wall_function, dk, deps, wall_y):
     """Rates Dk/Dt [m^2/s^3] and Deps/Dt [m^2/s^4] of Eq. 2 for moving particles 0..n-1, and
     wall_y, the distance to the nearest wall surface within 2h [m] (1e300 if none).
 
-    fluid_flag (0.0 on wall particles, 1.0 otherwise, ``forces.pair_inputs``) selects the
-    neighbours arithmetically, so that the pair loop has no branch and vectorises."""
+    The diffusion and smoothing sums run over the moving neighbours, listed first in each row
+    (moving_count of them, ``build_neighbour_list``), the wall distance over the rest."""
     eps2 = 0.01 * h * h
     w0 = wendland_c2(0.0, h)
     for i in prange(n):
@@ -76,18 +76,17 @@ def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, fluid_flag,
         a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
         eps_sum = volume[i] * eps_i * w0
         weight = volume[i] * w0
-        for m in range(count[i]):
+        for m in range(moving_count[i]):
             j = neighbours[i, m]
             dx, dz = pair_offset(x, z, i, j, period_x)
             r2 = dx * dx + dz * dz
             r = r2 ** 0.5
-            fluid_j = fluid_flag[j]
             f = wendland_c2_dw_over_r(r, h)
             cgx, cgz = renormalized(a11, a12, a21, a22, f * dx, f * dz)
-            lap = fluid_j * volume[j] * (nu_i + nu[j]) * (dx * cgx + dz * cgz) / (r2 + eps2)
+            lap = volume[j] * (nu_i + nu[j]) * (dx * cgx + dz * cgz) / (r2 + eps2)
             diff_k += lap * (k_i - k[j])
             diff_e += lap * (eps_i - eps[j])
-            wij = fluid_j * volume[j] * wendland_c2(r, h)
+            wij = volume[j] * wendland_c2(r, h)
             eps_sum += eps[j] * wij
             weight += wij
         strain2 = (2.0 * dudx[i] * dudx[i] + 2.0 * dwdz[i] * dwdz[i]
@@ -98,11 +97,9 @@ def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, fluid_flag,
         if wall_function:
             # a separate pass: a min-reduction in the loop above stops it vectorising
             wall_distance = 1.0e300
-            for m in range(count[i]):
-                j = neighbours[i, m]
-                if fluid_flag[j] == 0.0:
-                    dx, dz = pair_offset(x, z, i, j, period_x)
-                    wall_distance = min(wall_distance, (dx * dx + dz * dz) ** 0.5)
+            for m in range(moving_count[i], count[i]):      # the wall neighbours
+                dx, dz = pair_offset(x, z, i, neighbours[i, m], period_x)
+                wall_distance = min(wall_distance, (dx * dx + dz * dz) ** 0.5)
             if wall_distance < 2.0 * h:
                 wall_y[i] = max(wall_distance - 0.5 * dx_lattice, 0.5 * dx_lattice)
         smoothed = eps_sum / weight
@@ -152,8 +149,9 @@ class KEpsilonTurbulence:
 
     def after_forces(self, model, s):
         c = self.c
-        turbulence_sweep(s.n, s.x, s.z, model.volume, s.k, s.eps, s.nu, s.kind, 0, model.fluid_flag,
-                         model.neighbours, model.count, model.h, self.dx, model.period_x,
+        turbulence_sweep(s.n, s.x, s.z, model.volume, s.k, s.eps, s.nu, s.kind, 0,
+                         model.neighbours, model.count, model.moving_count, model.h, self.dx,
+                         model.period_x,
                          s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz,
                          c["c_mu"], c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
                          bool(c["wall_function"]), s.dk, s.deps, s.wall_y)

@@ -22,7 +22,7 @@ from .neighbours import pair_offset
 
 
 @njit(parallel=True, cache=True)
-def wall_sweep(n, x, z, u, w, rho, p, rho_ref, kind, wall_kind, neighbours, count, h,
+def wall_sweep(n, x, z, u, w, rho, p, rho_ref, kind, wall_kind, neighbours, moving_count, h,
                period_x, gx, gz, sound_speed, slip_sign, clamp_negative, u_grad, w_grad,
                u_mirror, w_mirror):
     """Set pressure, density and ghost velocity of every wall particle among 0..n-1.
@@ -44,10 +44,8 @@ def wall_sweep(n, x, z, u, w, rho, p, rho_ref, kind, wall_kind, neighbours, coun
         w_sum = 0.0
         nx = 0.0
         nz = 0.0
-        for k in range(count[i]):
+        for k in range(moving_count[i]):     # the fluid around it (listed first in its row)
             j = neighbours[i, k]
-            if kind[j] == wall_kind:
-                continue
             dx, dz = pair_offset(x, z, i, j, period_x)
             wij = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
             weight += wij
