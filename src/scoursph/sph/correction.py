@@ -47,7 +47,6 @@ def geometry_sweep(n, x, z, volume, u_grad, w_grad, neighbours, count, h, period
     velocity on wall particles) [m/s]. Where det A_i <= min_determinant, M_i = I (pass
     ``NO_CORRECTION`` to switch it off). Writes M (dimensionless) and grad v [1/s].
     """
-    support2 = 4.0 * h * h
     for i in prange(n):
         a11 = 0.0
         a12 = 0.0
@@ -60,9 +59,7 @@ def geometry_sweep(n, x, z, volume, u_grad, w_grad, neighbours, count, h, period
         for k in range(count[i]):
             j = neighbours[i, k]
             dx, dz = pair_offset(x, z, i, j, period_x)
-            r2 = dx * dx + dz * dz
-            if r2 >= support2:     # Verlet-list entry beyond the kernel support
-                continue
+            r2 = dx * dx + dz * dz     # no support test: beyond 2h the gradient is zero
             r = r2 ** 0.5
             f = wendland_c2_dw_over_r(r, h) * volume[j]
             gx = f * dx

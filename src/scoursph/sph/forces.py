@@ -114,10 +114,12 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
     moving neighbours, with density diffusion and XSPH, and the wall neighbours, with the
     mirror and ghost velocities, the walls-only-push pressure and the contact force. Neither
     loop has a data-dependent branch (the contact force uses a radius that makes it exactly
-    zero beyond r0), so the compiler vectorises both with gathers.
+    zero beyond r0), so the compiler vectorises both with gathers. Verlet entries beyond the
+    kernel support 2h need no test either: the kernel and its gradient are exactly zero
+    there, so every term of the pair is (a `continue` on r >= 2h made the sweep 1.39x / 1.41x
+    slower on 1 / 2 threads, 97k particles, same-process A/B; results equal to 6e-16).
     """
     eps2 = 0.01 * h * h
-    support2 = 4.0 * h * h
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
     viscosity_scale = alpha * sound_speed * h
@@ -149,8 +151,6 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
         for k in range(moving_count[i]):          # moving neighbours
             j = neighbours[i, k]
             dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
-            if r2 >= support2:     # Verlet-list entry beyond the kernel support
-                continue
             cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
             mass_j = mass[j]
             du = u_i - u[j]
@@ -179,8 +179,6 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
         for k in range(moving_count[i], count[i]):  # wall neighbours
             j = neighbours[i, k]
             dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
-            if r2 >= support2:
-                continue
             cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
             mass_j = mass[j]
             du = u_i - u_mirror[j]     # the wall's mirror velocity (continuity, ``walls``)
@@ -232,7 +230,6 @@ def stress_divergence_sweep(n, x, z, volume, fluid_flag, neighbours, count, h, p
                             m11, m12, m21, m22, txx, txz, tzz, ax, az):
     """a_i += sum_j V_j (T_j - T_i) . grad^ W_ij for the non-wall particles among 0..n-1: the
     literal viscous term of Eq. 1 (numerics.viscous_operator = stress_divergence). [m/s^2]"""
-    support2 = 4.0 * h * h
     for i in prange(n):
         if fluid_flag[i] == 0.0:
             continue
@@ -242,9 +239,7 @@ def stress_divergence_sweep(n, x, z, volume, fluid_flag, neighbours, count, h, p
         for k in range(count[i]):
             j = neighbours[i, k]
             dx, dz = pair_offset(x, z, i, j, period_x)
-            r2 = dx * dx + dz * dz
-            if r2 >= support2:
-                continue
+            r2 = dx * dx + dz * dz     # no support test: beyond 2h the gradient is zero
             f = wendland_c2_dw_over_r(r2 ** 0.5, h)
             cgx, cgz = renormalized(a11, a12, a21, a22, f * dx, f * dz)
             acc_x += volume[j] * ((txx[j] - txx[i]) * cgx + (txz[j] - txz[i]) * cgz)

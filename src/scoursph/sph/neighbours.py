@@ -3,12 +3,16 @@
 The neighbour list holds every pair closer than 2h + skin. It is shared by every pair sweep
 and rebuilt only when some particle has moved more than skin/2 since the last build (then no
 pair can have come within 2h unseen), or when particles were added, removed or re-sorted.
-Pair sweeps skip the entries beyond 2h. It is a fixed-width table ``neighbours[i, :count[i]]`` of uint32 indices, filled in
-parallel without shared writes (each particle i owns its row). The indices are unsigned so that
-numba indexes the state arrays with j = neighbours[i, k] directly: with a signed j it adds a
-negative-index wraparound (compare and select) to each of the 17 gathers of the force sweep
-(measured: the force sweep 1.15x faster with unsigned indices, one thread, 97k particles). The state arrays themselves are
-reordered by cell every few steps (``cell_sort_order``) so that neighbours sit close in memory.
+The entries beyond 2h add nothing to a pair sweep (the kernel and its gradient are zero
+there, so the sweeps need no test for them).
+
+It is a fixed-width table ``neighbours[i, :count[i]]``, filled in parallel without shared
+writes (each particle i owns its row), with the moving (non-wall) neighbours first. Its
+indices are unsigned so that numba indexes the state arrays with j = neighbours[i, k]
+directly: with a signed j it adds a negative-index wraparound (compare and select) to each
+of the 17 gathers of the force sweep (measured: the force sweep 1.15x faster with unsigned
+indices, one thread, 97k particles). The state arrays themselves are reordered by cell every
+few steps (``cell_sort_order``) so that neighbours sit close in memory.
 """
 import math
 
