@@ -5,11 +5,15 @@ Reproduces De Padova, Ben Meftah, Mossa & Sibilla (2022), Adv. Water Resour. 159
 import os
 from importlib.metadata import PackageNotFoundError, version as _version
 
-# numba's OpenMP threads wait passively between parallel regions. With the default (active
-# spinning) a 2-core machine shared with any other process loses milliseconds per region:
-# measured here, a trivial prange loop over 2000 items took 1.7-12 ms per call with spinning
-# and 19 us with passive waiting while other jobs ran. Set OMP_WAIT_POLICY to override.
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+# numba's OpenMP threads (GNU libgomp) spin for GOMP_SPINCOUNT = 5000 turns after a parallel
+# region, then sleep, so that the next region of the same step finds them awake. Measured on
+# the 2-core development machine (dam break, 2 threads, million particle-steps/s at 12.5k /
+# 45k / 97k particles): sleeping at once (OMP_WAIT_POLICY=PASSIVE) 2.6 / 3.3 / 3.1; 5000 turns
+# 3.7 / 3.5 / 3.4; 20000 turns 3.8 / 3.6 / 3.5. With two runs sharing the two cores, spinning
+# costs: 5000 turns 1.74 each against 1.93 passive, 20000 turns 1.42, libgomp's default
+# (300000) 0.47. Set OMP_WAIT_POLICY or GOMP_SPINCOUNT to override.
+if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
+    os.environ["GOMP_SPINCOUNT"] = "5000"
 
 try:
     __version__ = _version("scoursph")
