@@ -13,7 +13,7 @@ config/scenes/dam_break.yaml at dx = a / across (fluid column 2 across^2 particl
 of fixed wall particles), handed to the PySPH case (benchmarks/_pysph_dam_break.py) in an .npz
 file. Kernel Wendland C2 (PySPH: WendlandQuintic), h = 1.5 dx, fixed step count, 2 threads
 (NUMBA_NUM_THREADS=2 / OMP_NUM_THREADS=2 with PySPH's --openmp), timing after compilation and
-warm-up. One step is one full time step of a two-stage predictor-corrector with two force
+warm-up, the same OpenMP waiting for both (``openmp_environment``). One step is one full time step of a two-stage predictor-corrector with two force
 evaluations (scoursph's midpoint scheme; PySPH's EPECIntegrator, the reference of
 ratio_vs_pysph). PySPH's scheme default, PECIntegrator, does one evaluation per step (its
 predictor reuses the previous step's rates); it is timed too (mode ``pec``, ratio_vs_pysph_pec).
@@ -131,8 +131,16 @@ def scoursph_neighbours(across: int, steps: int) -> tuple:
 
 
 # -- one measurement, each in its own process ----------------------------------------------
+def openmp_environment() -> dict:
+    """The same OpenMP waiting for both codes (both use GNU libgomp): scoursph's setting
+    (GOMP_SPINCOUNT = 5000 unless the caller set GOMP_SPINCOUNT or OMP_WAIT_POLICY)."""
+    import scoursph  # noqa: F401  (sets GOMP_SPINCOUNT in os.environ on import)
+    return {key: os.environ[key] for key in ("GOMP_SPINCOUNT", "OMP_WAIT_POLICY")
+            if key in os.environ}
+
+
 def run_scoursph(across: int, mode: str, steps: int, repeats: int) -> dict:
-    env = {**os.environ, "NUMBA_NUM_THREADS": str(THREADS)}
+    env = {**os.environ, **openmp_environment(), "NUMBA_NUM_THREADS": str(THREADS)}
     cmd = [sys.executable, str(HERE / "_dam_break_steps.py"), "--across", str(across),
            "--steps", str(steps), "--repeats", str(repeats)]
     for item in MODES[mode]:
@@ -142,7 +150,7 @@ def run_scoursph(across: int, mode: str, steps: int, repeats: int) -> dict:
 
 
 def run_pysph(particles: Path, mode: str, steps: int, repeats: int) -> dict:
-    env = {**os.environ, "OMP_NUM_THREADS": str(THREADS)}
+    env = {**os.environ, **openmp_environment(), "OMP_NUM_THREADS": str(THREADS)}
     cmd = [str(VENV_PYTHON), str(HERE / "_pysph_dam_break.py"), "--particles", str(particles),
            "--steps", str(steps), "--repeats", str(repeats), "--integrator", mode,
            "--alpha", str(ALPHA), "--openmp"]

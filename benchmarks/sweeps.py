@@ -4,7 +4,9 @@
 
 Times each sweep of ``Model.evaluate`` separately on the dam break (paper's method) after JIT
 warm-up: median of ``--calls`` calls. A pair interaction is one (i, j) entry of the neighbour
-table visited by the sweep. With --scene, another scene (at --dx) is timed instead, and its
+table visited by the sweep (for the neighbour list: one entry written; its cell scan tests
+about 2.4 times as many candidates). The wall sweep reads only the fluid neighbours of wall
+particles, and its time is mostly its per-particle work over all particles. With --scene, another scene (at --dx) is timed instead, and its
 components' sweeps too (k-epsilon, granular phase), each counted over the pairs of the
 non-wall particles. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
@@ -19,6 +21,7 @@ import pandas as pd
 from scoursph.run import prepare
 from scoursph.scene import load_scene
 from scoursph.sph import eos, walls
+from scoursph.sph.neighbours import build_neighbour_list
 from scoursph.sph.state import KIND_WALL
 
 HERE = Path(__file__).resolve().parent
@@ -52,7 +55,10 @@ def main():
     count = m.count[:n].astype(np.int64)
     moving_pairs = int(count[~wall].sum())
     sweeps = {
-        "neighbour list": (lambda: m.find_neighbours(s), int(count.sum())),
+        # a full rebuild (find_neighbours itself rebuilds only every few steps)
+        "neighbour list (rebuild)": (lambda: build_neighbour_list(
+            s.x, s.z, s.kind, KIND_WALL, n, *m.grid.args(), m.search_radius, m.period_x,
+            m.neighbours, m.count, m.moving_count), int(count.sum())),
         "equation of state": (lambda: eos.pressure_from_density(
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(
@@ -68,12 +74,15 @@ def main():
             if hasattr(component, hook):
                 sweeps[f"{type(component).__name__}.{hook}"] = (
                     lambda c=component, k=hook: getattr(c, k)(m, s), moving_pairs)
+    builds, steps = m.builds, m.steps_done
     step_ms = median_ms(lambda: m.step(s), args.calls)
+    rebuilds_per_step = (m.builds - builds) / (m.steps_done - steps)
     rows = []
     for name, (function, pairs) in sweeps.items():
         ms = median_ms(function, args.calls)
-        rows.append({"sweep": name, "ms_per_call": ms, "calls_per_step": 2,
-                     "share_of_step": 2 * ms / step_ms, "pairs": pairs,
+        per_step = rebuilds_per_step if name.startswith("neighbour list") else 2
+        rows.append({"sweep": name, "ms_per_call": ms, "calls_per_step": per_step,
+                     "share_of_step": per_step * ms / step_ms, "pairs": pairs,
                      "pairs_per_s": pairs / (ms * 1e-3) if pairs else np.nan})
     table = pd.DataFrame(rows)
     print(f"{n} particles, step {step_ms:.1f} ms ({n / step_ms * 1e-3:.2f} M particle-steps/s)")

@@ -52,3 +52,9 @@ def test_released_start_needs_a_rectangle(tmp_path):
     with pytest.raises(SceneError, match="'fluid.0.initial_pressure' = 'released_at_x_max' "
                                          "needs a 'rectangle' block"):
         load_scene(bad)
+
+
+def test_short_periodic_domain_is_refused():
+    # 0.4 mm is 2.4 search cells of 2.2 h (h = 75 um): a cell would be scanned twice
+    with pytest.raises(SceneError, match="at least 3 neighbour-search cells"):
+        load_scene(SCENES / "poiseuille.yaml", ["domain.x_max=0.0004"])

@@ -52,6 +52,9 @@ class CellGrid:
         self.cell_dx = (self.x_max - self.x_min) / self.ncx
         self.cell_dz = (self.z_max - self.z_min) / self.ncz
         self.period_x = period_x
+        if period_x > 0.0 and self.ncx < 3:
+            raise ValueError(f"a domain periodic in x needs at least 3 cells of {radius} m, "
+                             f"has {self.ncx}: a cell would be scanned twice across the seam")
 
     def args(self):
         return self.x_min, self.z_min, self.cell_dx, self.cell_dz, self.ncx, self.ncz
