@@ -5,8 +5,8 @@
 Times each sweep of ``Model.evaluate`` separately on the dam break (paper's method) after JIT
 warm-up: median of ``--calls`` calls. A pair interaction is one (i, j) entry of the neighbour
 table visited by the sweep (for the neighbour list: one entry written; its cell scan tests
-about 2.4 times as many candidates). The wall sweep reads only the fluid neighbours of wall
-particles, and its time is mostly its per-particle work over all particles. With --scene, another scene (at --dx) is timed instead, and its
+about 2.4 times as many candidates). The wall sweep visits the fluid neighbours of the wall
+particles that have some. With --scene, another scene (at --dx) is timed instead, and its
 components' sweeps too (k-epsilon, granular phase), each counted over the pairs of the
 non-wall particles. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
@@ -62,7 +62,7 @@ def main():
         "equation of state": (lambda: eos.pressure_from_density(
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(
-            n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, m.neighbours,
+            m.active_walls, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, m.neighbours,
             m.moving_count, h, m.period_x, *m.gravity, c, m.slip_sign, m.walls_only_push,
             s.u_grad, s.w_grad, s.u_mirror, s.w_mirror),
             int(m.moving_count[:n][wall].sum())),

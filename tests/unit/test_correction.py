@@ -22,7 +22,8 @@ def sweep(x, z, dx, h, u, w, min_determinant):
     build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz, 2 * h, 0.0, nb, cnt, moving)
     out = {k: np.zeros(n) for k in ("m11", "m12", "m21", "m22", "dudx", "dudz", "dwdx", "dwdz")}
     volume = np.full(n, dx * dx)
-    geometry_sweep(n, x, z, volume, u, w, nb, cnt, h, 0.0, min_determinant, *out.values())
+    geometry_sweep(n, x, z, volume, u, w, u, w, np.ones(n), nb, cnt, moving, h, 0.0,
+                   min_determinant, *out.values())   # all moving: no ghost velocities
     return out
 
 

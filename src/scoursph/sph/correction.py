@@ -39,15 +39,21 @@ def corrected(i, gx, gz, m11, m12, m21, m22):
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def geometry_sweep(n, x, z, volume, u_grad, w_grad, neighbours, count, h, period_x,
-                   min_determinant, m11, m12, m21, m22, dudx, dudz, dwdx, dwdz):
+def geometry_sweep(n, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbours, count,
+                   moving_count, h, period_x, min_determinant, m11, m12, m21, m22,
+                   dudx, dudz, dwdx, dwdz):
     """Renormalization matrix M_i and corrected velocity gradient for particles 0..n-1.
 
-    volume = m / rho [m^2]; u_grad, w_grad are the velocities seen by the gradient (the ghost
-    velocity on wall particles) [m/s]. Where det A_i <= min_determinant, M_i = I (pass
-    ``NO_CORRECTION`` to switch it off). Writes M (dimensionless) and grad v [1/s].
+    volume = m / rho [m^2]; the gradient sees the velocity u, w of moving particles
+    (fluid_flag 1) and the ghost velocity u_grad, w_grad of wall particles (``walls``) [m/s],
+    told apart by their place in the neighbour row (moving neighbours first). Where
+    det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch it off).
+    Writes M (dimensionless) and grad v [1/s].
     """
     for i in prange(n):
+        moving = fluid_flag[i] != 0.0
+        u_i = u[i] if moving else u_grad[i]
+        w_i = w[i] if moving else w_grad[i]
         a11 = 0.0
         a12 = 0.0
         a21 = 0.0
@@ -59,18 +65,18 @@ def geometry_sweep(n, x, z, volume, u_grad, w_grad, neighbours, count, h, period
         for k in range(count[i]):
             j = neighbours[i, k]
             dx, dz = pair_offset(x, z, i, j, period_x)
-            r2 = dx * dx + dz * dz     # no support test: beyond 2h the gradient is zero
-            r = r2 ** 0.5
-            f = wendland_c2_dw_over_r(r, h) * volume[j]
-            gx = f * dx
+            f = wendland_c2_dw_over_r((dx * dx + dz * dz) ** 0.5, h) * volume[j]
+            gx = f * dx            # V_j grad W_ij; no support test: zero beyond 2h
             gz = f * dz
             # (x_j - x_i) = -(dx, dz)
             a11 -= dx * gx
             a12 -= dx * gz
             a21 -= dz * gx
             a22 -= dz * gz
-            du = u_grad[j] - u_grad[i]
-            dw = w_grad[j] - w_grad[i]
+            # moving neighbours (listed first) give their velocity, walls their ghost velocity
+            wall_j = k >= moving_count[i]
+            du = (u_grad[j] if wall_j else u[j]) - u_i
+            dw = (w_grad[j] if wall_j else w[j]) - w_i
             gu_x += du * gx
             gu_z += du * gz
             gw_x += dw * gx

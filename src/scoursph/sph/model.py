@@ -96,6 +96,7 @@ class Model:
         self.x_at_build = np.zeros(capacity)
         self.z_at_build = np.zeros(capacity)
         self.layout_at_build = -1
+        self.active_walls = np.zeros(0, dtype=np.int64)   # walls with moving neighbours
         self.builds = 0
         self.volume = np.zeros(capacity)
         self.p_over_rho2 = np.zeros(capacity)
@@ -143,6 +144,11 @@ class Model:
         self.x_at_build[:n] = s.x[:n]
         self.z_at_build[:n] = s.z[:n]
         self.layout_at_build = s.layout
+        wall = s.kind[:n] == KIND_WALL
+        near_fluid = self.moving_count[:n] > 0
+        self.active_walls = np.flatnonzero(wall & near_fluid)
+        walls.quiet_walls(np.flatnonzero(wall & ~near_fluid), s.p, s.rho, s.rho_ref,
+                          s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
         self.builds += 1
         if largest > self.neighbours.shape[1]:
             raise NeighbourOverflow(
@@ -168,7 +174,7 @@ class Model:
         velocities, and the per-particle inputs of the pair sweeps."""
         n = s.n
         eos.pressure_from_density(n, s.rho, s.rho_ref, s.kind, KIND_WALL, self.sound_speed, s.p)
-        walls.wall_sweep(n, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL,
+        walls.wall_sweep(self.active_walls, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref,
                          self.neighbours, self.moving_count, self.h, self.period_x, *self.gravity,
                          self.sound_speed, self.slip_sign, self.walls_only_push,
                          s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
@@ -178,8 +184,9 @@ class Model:
     def sweep_geometry(self, s: ParticleState) -> None:
         """Renormalization matrices and the corrected velocity gradient, if anything needs them."""
         if self.needs_geometry:
-            geometry_sweep(s.n, s.x, s.z, self.volume, s.u_grad, s.w_grad, self.neighbours,
-                           self.count, self.h, self.period_x, self.min_determinant,
+            geometry_sweep(s.n, s.x, s.z, self.volume, s.u, s.w, s.u_grad, s.w_grad,
+                           self.fluid_flag, self.neighbours, self.count, self.moving_count,
+                           self.h, self.period_x, self.min_determinant,
                            s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz)
 
     def sweep_forces(self, s: ParticleState) -> None:

@@ -22,21 +22,17 @@ from .neighbours import pair_offset
 
 
 @njit(parallel=True, cache=True)
-def wall_sweep(n, x, z, u, w, rho, p, rho_ref, kind, wall_kind, neighbours, moving_count, h,
+def wall_sweep(active_walls, x, z, u, w, rho, p, rho_ref, neighbours, moving_count, h,
                period_x, gx, gz, sound_speed, slip_sign, clamp_negative, u_grad, w_grad,
                u_mirror, w_mirror):
-    """Set pressure, density and ghost velocity of every wall particle among 0..n-1.
+    """Set pressure, density and ghost velocity of the wall particles ``active_walls`` (those
+    with moving neighbours, ``quiet_walls`` for the others).
 
-    slip_sign = -1 for no-slip walls, +1 for free-slip walls. Fluid particles get their own
-    velocity in both ghost arrays. Units: SI. Units: SI.
+    slip_sign = -1 for no-slip walls, +1 for free-slip walls. The ghost arrays of moving
+    particles are not written: the sweeps read u, w for them. Units: SI.
     """
-    for i in prange(n):
-        if kind[i] != wall_kind:
-            u_grad[i] = u[i]
-            w_grad[i] = w[i]
-            u_mirror[i] = u[i]
-            w_mirror[i] = w[i]
-            continue
+    for a in prange(len(active_walls)):
+        i = active_walls[a]
         weight = 0.0
         p_sum = 0.0
         head = 0.0
@@ -79,3 +75,14 @@ def wall_sweep(n, x, z, u, w, rho, p, rho_ref, kind, wall_kind, neighbours, movi
             w_mirror[i] = 0.0
         p[i] = p_wall
         rho[i] = density_from_pressure(p_wall, rho_ref[i], sound_speed)
+
+
+def quiet_walls(quiet, p, rho, rho_ref, u_grad, w_grad, u_mirror, w_mirror) -> None:
+    """Wall particles without moving neighbours (boolean mask ``quiet``): zero pressure,
+    reference density, ghost velocities at rest: what ``wall_sweep`` gives a wall particle
+    with no fluid within 2h. Set at each neighbour-list rebuild (no fluid can come within 2h
+    of a quiet wall before the next one)."""
+    p[quiet] = 0.0
+    rho[quiet] = rho_ref[quiet]
+    for ghost in (u_grad, w_grad, u_mirror, w_mirror):
+        ghost[quiet] = 0.0
