@@ -217,7 +217,7 @@ def pair_inputs(n, mass, rho, p, rho_ref, kind, wall_kind, volume, p_over_rho2,
                 density_excess, fluid_flag):
     """Per-particle values read by the pair sweeps: V = m / rho [m^2], p / rho^2
     [m^5/(kg s^2)], the density excess rho - rho_0 [kg/m^3] and fluid_flag (0.0 for a wall
-    particle, 1.0 otherwise: a float, so that the force loop selects without branching)."""
+    particle, 1.0 otherwise)."""
     for i in prange(n):
         volume[i] = mass[i] / rho[i]
         p_over_rho2[i] = p[i] / (rho[i] * rho[i])
