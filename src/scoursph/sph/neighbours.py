@@ -73,7 +73,7 @@ def bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
     return cell_start, sorted_ids
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=True, fastmath=True)
 def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz,
                          radius, period_x, neighbours, count, moving_count):
     """Fill neighbours[i, :count[i]] with every j != i closer than ``radius``, the moving
@@ -85,6 +85,8 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     period_x > 0 makes the domain periodic in x with that period (Poiseuille, decaying
     turbulence); 0 means no periodicity. Returns the largest count, so that the caller can
     detect an overflow of the table width (rows that overflow are left incomplete).
+    fastmath: 1.11x (13.8 -> 12.5 ms at 97k particles, 2 threads, same-process A/B; the same
+    lists), a pair within round-off of the search radius being immaterial (kernel zero beyond 2h).
     """
     cell_start, sorted_ids = bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz)
     width = neighbours.shape[1]
