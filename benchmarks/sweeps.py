@@ -58,7 +58,7 @@ def main():
         # a full rebuild (find_neighbours itself rebuilds only every few steps)
         "neighbour list (rebuild)": (lambda: build_neighbour_list(
             s.x, s.z, s.kind, KIND_WALL, n, *m.grid.args(), m.search_radius, m.period_x,
-            m.neighbours, m.count, m.moving_count), int(count.sum())),
+            m.neighbours, m.count, m.moving_count, m.bins), int(count.sum())),
         "equation of state": (lambda: eos.pressure_from_density(
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from scoursph.sph.correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
-from scoursph.sph.neighbours import allocate_neighbour_table, build_neighbour_list
+from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
 
 
 def block(nx, nz, dx, jitter, seed=0):
@@ -19,7 +19,8 @@ def sweep(x, z, dx, h, u, w, min_determinant):
     ncx = int(x.max() / (2 * h)) + 1
     ncz = int(z.max() / (2 * h)) + 1
     nb, cnt, moving = allocate_neighbour_table(n, 80)
-    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz, 2 * h, 0.0, nb, cnt, moving)
+    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz,
+                         2 * h, 0.0, nb, cnt, moving, allocate_bins(n, ncx, ncz))
     out = {k: np.zeros(n) for k in ("m11", "m12", "m21", "m22", "dudx", "dudz", "dwdx", "dwdz")}
     volume = np.full(n, dx * dx)
     geometry_sweep(n, x, z, volume, u, w, u, w, np.ones(n), nb, cnt, moving, h, 0.0,

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from scoursph.sph.neighbours import (allocate_neighbour_table, build_neighbour_list, cell_sort_order,
+from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table, build_neighbour_list, cell_sort_order,
                                      max_neighbours_for)
 
 
@@ -27,7 +27,8 @@ def test_neighbour_list_equals_brute_force(period):
     kind = (rng.uniform(size=n) < 0.3).astype(np.int8)     # 1: wall, 0: fluid
     neighbours, count, moving_count = allocate_neighbour_table(n, width)
     largest = build_neighbour_list(x, z, kind, 1, n, 0.0, 0.0, 1.0 / ncx, 0.5 / ncz, ncx, ncz,
-                                   radius, period, neighbours, count, moving_count)
+                                   radius, period, neighbours, count, moving_count,
+                                   allocate_bins(n, ncx, ncz))
     assert largest <= width
     expected = brute_force(x, z, radius, period)
     for i in range(n):
@@ -40,7 +41,7 @@ def test_neighbour_list_equals_brute_force(period):
 def test_cell_sort_is_a_permutation_grouping_cells():
     rng = np.random.default_rng(2)
     x, z = rng.uniform(0, 1, 500), rng.uniform(0, 1, 500)
-    order = cell_sort_order(x, z, 500, 0.0, 0.0, 0.1, 0.1, 10, 10)
+    order = cell_sort_order(x, z, 500, 0.0, 0.0, 0.1, 0.1, 10, 10, allocate_bins(500, 10, 10))
     assert sorted(order) == list(range(500))
     cells = (np.minimum((z[order] / 0.1).astype(int), 9) * 10
              + np.minimum((x[order] / 0.1).astype(int), 9))

@@ -10,7 +10,7 @@ from scoursph.sph import rheology
 from scoursph.sph.forces import force_sweep
 from scoursph.sph.granular import GranularPhase
 from scoursph.sph.model import Model, build_components, state_from_columns
-from scoursph.sph.neighbours import allocate_neighbour_table, build_neighbour_list
+from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
 
 C1, C2, C3 = 0.3, 0.6, 0.99          # paper Sect. 2 (Ulrich et al. 2013)
 EDDY, ETA_S, ETA_MC = 1.0e-4, 3.0e-3, 8.0e-3
@@ -78,9 +78,9 @@ def interface_lattice(nx=24, nz=24, dx=0.01, h=0.015, rho_water=1000.0, rho_sed=
     rho_ref = np.where(phase == 1, rho_sed, rho_water)
     n = len(x)
     nb, cnt, moving = allocate_neighbour_table(n, 80)
-    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h,
-                         int(nx * dx / (2 * h)) + 1, int(nz * dx / (2 * h)) + 1, 2 * h, 0.0,
-                         nb, cnt, moving)
+    ncx, ncz = int(nx * dx / (2 * h)) + 1, int(nz * dx / (2 * h)) + 1
+    build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, 2 * h, 2 * h, ncx, ncz,
+                         2 * h, 0.0, nb, cnt, moving, allocate_bins(n, ncx, ncz))
     return x, z, phase, rho_ref, nb, cnt
 
 

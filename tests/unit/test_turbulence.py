@@ -5,7 +5,7 @@ import pytest
 from scoursph.io import read_log
 from scoursph.run import run_scene
 from scoursph.scene import scene_from_dict
-from scoursph.sph.neighbours import allocate_neighbour_table, build_neighbour_list
+from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
 from scoursph.sph.turbulence import turbulence_sweep
 
 C_EPS2 = 1.92
@@ -53,7 +53,7 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     nb, cnt, moving = allocate_neighbour_table(n, 80)
     ncx = int(length / (2 * h))
     build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, 0.0, 0.0, length / ncx, 2 * h, ncx, 3,
-                         2 * h, length, nb, cnt, moving)
+                         2 * h, length, nb, cnt, moving, allocate_bins(n, ncx, 3))
     ones, zeros = np.ones(n), np.zeros(n)
     dk, deps = np.zeros(n), np.zeros(n)
     kind = np.zeros(n, dtype=np.int8)

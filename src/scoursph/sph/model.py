@@ -23,8 +23,9 @@ import numpy as np
 
 from . import eos, forces, integrator, timestep, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
-from .neighbours import (NeighbourOverflow, allocate_neighbour_table, build_neighbour_list,
-                         cell_sort_order, max_displacement, max_neighbours_for)
+from .neighbours import (NeighbourOverflow, allocate_bins, allocate_neighbour_table,
+                         build_neighbour_list, cell_sort_order, max_displacement,
+                         max_neighbours_for)
 from .open_boundaries import InflowBuffer, OutflowBuffer
 from .state import KIND_FLUID, KIND_WALL, ParticleState
 from .turbulence import KEpsilonTurbulence
@@ -93,6 +94,7 @@ class Model:
         width = max_neighbours_for(scene.config["resolution"]["h_over_dx"] * self.search_radius
                                    / (2.0 * self.h))
         self.neighbours, self.count, self.moving_count = allocate_neighbour_table(capacity, width)
+        self.bins = allocate_bins(capacity, self.grid.ncx, self.grid.ncz)
         self.x_at_build = np.zeros(capacity)
         self.z_at_build = np.zeros(capacity)
         self.layout_at_build = -1
@@ -140,7 +142,7 @@ class Model:
             return
         largest = build_neighbour_list(s.x, s.z, s.kind, KIND_WALL, n, *self.grid.args(),
                                        self.search_radius, self.period_x, self.neighbours,
-                                       self.count, self.moving_count)
+                                       self.count, self.moving_count, self.bins)
         self.x_at_build[:n] = s.x[:n]
         self.z_at_build[:n] = s.z[:n]
         self.layout_at_build = s.layout
@@ -213,7 +215,7 @@ class Model:
     def step(self, s: ParticleState):
         """Advance one two-stage step. Returns (dt [s], limiting constraint)."""
         if self.steps_done % self.numerics["sort_every"] == 0:
-            s.permute(cell_sort_order(s.x, s.z, s.n, *self.grid.args()))
+            s.permute(cell_sort_order(s.x, s.z, s.n, *self.grid.args(), self.bins))
         n = s.n
         integrator.save_step_start(n, s.x, s.z, s.u, s.w, s.rho,
                                    s.x_old, s.z_old, s.u_old, s.w_old, s.rho_old)

@@ -37,45 +37,53 @@ class NeighbourOverflow(RuntimeError):
     """A particle has more neighbours than the table can hold (extreme compression)."""
 
 
-@njit(cache=True)
-def _cell_coordinates(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
-    cell = np.empty(n, dtype=np.int64)
-    for i in range(n):
-        cx = int((x[i] - x_min) / cell_dx)
-        cz = int((z[i] - z_min) / cell_dz)
-        cx = min(max(cx, 0), ncx - 1)
-        cz = min(max(cz, 0), ncz - 1)
-        cell[i] = cz * ncx + cx
-    return cell
+def allocate_bins(capacity: int, ncx: int, ncz: int):
+    """Work arrays of the counting sort (cell of each particle, cell starts, fill pointers,
+    sorted ids), allocated once: allocated afresh at every neighbour-list rebuild they cost
+    more than the sort itself (memory mapped and faulted in each time: 2.3 ms against 0.86 ms
+    per sort at 97k particles and 340k cells)."""
+    return (np.empty(capacity, dtype=np.int64), np.empty(ncx * ncz + 1, dtype=np.int64),
+            np.empty(ncx * ncz, dtype=np.int64), np.empty(capacity, dtype=np.int64))
 
 
 @njit(cache=True)
-def bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
-    """Counting sort of particles 0..n-1 by cell.
+def bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins):
+    """Counting sort of particles 0..n-1 by cell, in the work arrays ``bins``
+    (``allocate_bins``).
 
     Returns (cell_start, sorted_ids): the particles of cell c are
-    sorted_ids[cell_start[c]:cell_start[c + 1]]. Positions outside the grid are clamped to the
-    border cells (the solver removes such particles before they get far).
+    sorted_ids[cell_start[c]:cell_start[c + 1]], in increasing order. Positions outside the
+    grid are clamped to the border cells (the solver removes such particles before they get
+    far).
     """
-    cell = _cell_coordinates(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz)
+    cell, cell_start, fill, sorted_ids = bins
+    for i in range(n):
+        cx = min(max(int((x[i] - x_min) / cell_dx), 0), ncx - 1)
+        cz = min(max(int((z[i] - z_min) / cell_dz), 0), ncz - 1)
+        cell[i] = cz * ncx + cx
     ncell = ncx * ncz
-    cell_start = np.zeros(ncell + 1, dtype=np.int64)
+    cell_start[:] = 0
     for i in range(n):
         cell_start[cell[i] + 1] += 1
     for c in range(ncell):
         cell_start[c + 1] += cell_start[c]
-    fill = cell_start[:-1].copy()
-    sorted_ids = np.empty(n, dtype=np.int64)
+    fill[:] = cell_start[:-1]
     for i in range(n):
         c = cell[i]
         sorted_ids[fill[c]] = i
         fill[c] += 1
-    return cell_start, sorted_ids
+    return cell_start, sorted_ids[:n]
+
+
+def bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
+    """``bin_into`` with work arrays of its own: (cell_start, sorted_ids)."""
+    return bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz,
+                    allocate_bins(n, ncx, ncz))
 
 
 @njit(parallel=True, cache=True, fastmath=True)
 def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz,
-                         radius, period_x, neighbours, count, moving_count):
+                         radius, period_x, neighbours, count, moving_count, bins):
     """Fill neighbours[i, :count[i]] with every j != i closer than ``radius``, the moving
     (non-wall) neighbours first: row i holds moving_count[i] of them, then its wall neighbours.
 
@@ -83,12 +91,13 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     without the other's terms (measured: 1.15x on the force sweep, 97k particles, 1 and 2
     threads), and the wall sweep read only the fluid around a wall particle.
     period_x > 0 makes the domain periodic in x with that period (Poiseuille, decaying
-    turbulence); 0 means no periodicity. Returns the largest count, so that the caller can
+    turbulence); 0 means no periodicity. bins: the counting sort's work arrays
+    (``allocate_bins``). Returns the largest count, so that the caller can
     detect an overflow of the table width (rows that overflow are left incomplete).
     fastmath: 1.11x (13.8 -> 12.5 ms at 97k particles, 2 threads, same-process A/B; the same
     lists), a pair within round-off of the search radius being immaterial (kernel zero beyond 2h).
     """
-    cell_start, sorted_ids = bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz)
+    cell_start, sorted_ids = bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins)
     width = neighbours.shape[1]
     r2max = radius * radius
     periodic = period_x > 0.0
@@ -149,10 +158,11 @@ def max_displacement(n, x, z, x_ref, z_ref):
 
 
 @njit(cache=True)
-def cell_sort_order(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
-    """Permutation that orders particles 0..n-1 by cell (row-major), for memory locality."""
-    _, sorted_ids = bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz)
-    return sorted_ids
+def cell_sort_order(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins):
+    """Permutation that orders particles 0..n-1 by cell (row-major), for memory locality
+    (a copy: ``bins`` are work arrays)."""
+    _, sorted_ids = bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins)
+    return sorted_ids.copy()
 
 
 @njit(inline="always", cache=True)
