@@ -29,6 +29,12 @@ with the depth under the roller and pushes the water upstream with 1.7 % of the 
 momentum flux (numerics.wall_pressure = local removes it; not used here). Without the
 tailgate (outlet fixed at the Belanger depth) the jump ran upstream to the inlet in 5 s.
 
+The jump's-frame ratio depends on the toe's drift, which differs between realizations of this
+chaotic flow (round-off differences of 1e-16 grow to 4e-6 m in 3000 steps): after the sweep
+changes of the third session, two more runs of this test gave 0.959 (toe +0.05 m/s; code of
+477794a..8d0a67d) and 0.931 (toe +0.024 m/s, 3cd2233: fails the 5 % bound), with 0.929 and
+0.926 in the fixed frame. The bound below is the issue's target; it is not met in every run.
+
 Marked slow (about 22-37 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
 """
 import numpy as np
