@@ -15,7 +15,7 @@ from scipy.spatial import cKDTree
 
 from .lattice import (lattice_indices_below_polyline, lattice_indices_in_polygon, remove_indices, shape_vertices,
                       tank_rectangles, unique_indices, rectangle_vertices, wall_layer_count)
-from .release import released_column_pressure
+from .release import RELEASED_FACES, released_column_pressure
 from .scene import Scene
 
 KIND_FLUID, KIND_WALL = 0, 1
@@ -61,7 +61,7 @@ def initial_columns(scene: Scene) -> dict:
             surface = block.get("surface_level", float(shape_vertices(block)[:, 1].max()))
             pressure = material.density * g * np.maximum(surface - z, 0.0)
         elif start in RELEASED_FACES and len(z):
-            pressure = _released_pressure(block, x, z, material.density, g)
+            pressure = _released_pressure(block, start, x, z, material.density, g)
         else:
             pressure = np.zeros_like(z)
         rho = material.density + pressure / c2
@@ -95,14 +95,11 @@ def initial_columns(scene: Scene) -> dict:
     return columns
 
 
-RELEASED_FACES = ("released_at_x_max", "released_at_x_min")
-
-
-def _released_pressure(block: dict, x, z, density: float, g: float) -> np.ndarray:
-    """initial_pressure = released_at_x_max / _x_min: the t = 0+ field of a rectangular column
-    whose face at x_max (x_min) is released, the opposite face held by a wall (``release``)."""
+def _released_pressure(block: dict, start: str, x, z, density: float, g: float) -> np.ndarray:
+    """start = released_at_x_max / _x_min: the t = 0+ field of a rectangular column whose face
+    at x_max (x_min) is released, the opposite face held by a wall (``release``)."""
     x0, z0, x1, z1 = block["rectangle"]
-    from_wall = x - x0 if block["initial_pressure"] == "released_at_x_max" else x1 - x
+    from_wall = x - x0 if start == "released_at_x_max" else x1 - x
     return released_column_pressure(from_wall, z - z0, x1 - x0, z1 - z0, density, g)
 
 

@@ -20,6 +20,8 @@ of damping it.
 """
 import numpy as np
 
+# initial_pressure values of a fluid block that start from this field, by released face
+RELEASED_FACES = ("released_at_x_max", "released_at_x_min")
 TERMS = 400   # the series' terms decay as 1/n^2; 400 give the face pressure within 1e-3 rho g H
 
 

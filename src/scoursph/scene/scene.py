@@ -12,6 +12,7 @@ import jsonschema
 import yaml
 
 from .lattice import shape_vertices
+from .release import RELEASED_FACES
 from .schema import MATERIAL, NUMERICS_DEFAULTS, SCENE_SCHEMA
 
 
@@ -169,7 +170,7 @@ def _check_consistency(config: dict) -> None:
         if block["material"] not in config["materials"]:
             raise SceneError(f"'fluid.{i}.material' = {block['material']!r} is not a declared "
                              f"material (declared: {', '.join(names)})")
-        if str(block.get("initial_pressure", "")).startswith("released") and "rectangle" not in block:
+        if block.get("initial_pressure") in RELEASED_FACES and "rectangle" not in block:
             raise SceneError(f"'fluid.{i}.initial_pressure' = {block['initial_pressure']!r} "
                              f"needs a 'rectangle' block (allowed for a polygon: hydrostatic, zero)")
     for name, m in config["materials"].items():

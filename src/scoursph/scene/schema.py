@@ -1,4 +1,5 @@
 """JSON Schema of a scene file. Every key is documented here; unknown keys are errors."""
+from .release import RELEASED_FACES
 
 NUMBER = {"type": "number"}
 POSITIVE = {"type": "number", "exclusiveMinimum": 0}
@@ -57,8 +58,7 @@ FLUID_BLOCK = {
         "rectangle": RECTANGLE,
         "polygon": POLYGON,
         "velocity": {**POINT, "description": "initial velocity [m/s]"},
-        "initial_pressure": {"enum": ["hydrostatic", "zero", "released_at_x_max",
-                                      "released_at_x_min"],
+        "initial_pressure": {"enum": ["hydrostatic", "zero", *RELEASED_FACES],
                              "description": "hydrostatic; zero; or, for a rectangle against a "
                                             "wall, the incompressible field at the instant its "
                                             "face at x_max (x_min) is released (dam break)"},

@@ -80,7 +80,7 @@ def wall_sweep(active_walls, x, z, u, w, rho, p, rho_ref, neighbours, moving_cou
 
 
 def quiet_walls(quiet, p, rho, rho_ref, u_grad, w_grad, u_mirror, w_mirror) -> None:
-    """Wall particles without moving neighbours (boolean mask ``quiet``): zero pressure,
+    """Wall particles without moving neighbours (indices ``quiet``): zero pressure,
     reference density, ghost velocities at rest: what ``wall_sweep`` gives a wall particle
     with no fluid within 2h. Set at each neighbour-list rebuild (no fluid can come within 2h
     of a quiet wall before the next one)."""
