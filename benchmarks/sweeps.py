@@ -50,7 +50,7 @@ def main():
     s, m = prepare(scene)
     for _ in range(3):
         m.step(s)
-    n, h, c = s.n, m.h, m.sound_speed
+    n, c = s.n, m.sound_speed
     wall = s.live("kind") == KIND_WALL
     count = m.count[:n].astype(np.int64)
     moving_pairs = int(count[~wall].sum())
@@ -61,11 +61,8 @@ def main():
             m.neighbours, m.count, m.moving_count, m.bins), int(count.sum())),
         "equation of state": (lambda: eos.pressure_from_density(
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
-        "walls (Adami)": (lambda: walls.wall_sweep(
-            m.active_walls, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, m.neighbours,
-            m.moving_count, h, m.period_x, *m.gravity, c, m.slip_sign, m.walls_only_push,
-            s.u_grad, s.w_grad, s.u_mirror, s.w_mirror),
-            int(m.moving_count[:n][wall].sum())),
+        "walls (Adami)": (lambda: walls.wall_sweep(*m.wall_sweep_arguments),
+                          int(m.wall_blocks[1].sum())),
         "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s), int(count.sum())),
         "forces (continuity, momentum, XSPH)": (lambda: m.sweep_forces(s), moving_pairs),
     }

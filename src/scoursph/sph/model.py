@@ -98,7 +98,8 @@ class Model:
         self.x_at_build = np.zeros(capacity)
         self.z_at_build = np.zeros(capacity)
         self.layout_at_build = -1
-        self.active_walls = np.zeros(0, dtype=np.int64)   # walls with moving neighbours
+        self.wall_blocks = None            # the wall particles near moving ones, at each rebuild
+        self.wall_sweep_arguments = None
         self.builds = 0
         self.volume = np.zeros(capacity)
         self.p_over_rho2 = np.zeros(capacity)
@@ -148,7 +149,14 @@ class Model:
         self.layout_at_build = s.layout
         wall = s.kind[:n] == KIND_WALL
         near_fluid = self.moving_count[:n] > 0
-        self.active_walls = np.flatnonzero(wall & near_fluid)
+        self.wall_blocks = walls.wall_blocks(np.flatnonzero(wall & near_fluid),
+                                             self.neighbours, self.moving_count)
+        # built once per rebuild: assembled at each call, the 23 arguments cost 6 us, 12 % of
+        # the sweep on the sill at dx = 2 mm
+        self.wall_sweep_arguments = self.wall_blocks + (
+            s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref, self.h, self.period_x, *self.gravity,
+            self.sound_speed, self.slip_sign, self.walls_only_push, s.u_grad, s.w_grad,
+            s.u_mirror, s.w_mirror)
         walls.quiet_walls(np.flatnonzero(wall & ~near_fluid), s.p, s.rho, s.rho_ref,
                           s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
         self.builds += 1
@@ -176,10 +184,7 @@ class Model:
         velocities, and the per-particle inputs of the pair sweeps."""
         n = s.n
         eos.pressure_from_density(n, s.rho, s.rho_ref, s.kind, KIND_WALL, self.sound_speed, s.p)
-        walls.wall_sweep(self.active_walls, s.x, s.z, s.u, s.w, s.rho, s.p, s.rho_ref,
-                         self.neighbours, self.moving_count, self.h, self.period_x, *self.gravity,
-                         self.sound_speed, self.slip_sign, self.walls_only_push,
-                         s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
+        walls.wall_sweep(*self.wall_sweep_arguments)
         forces.pair_inputs(n, s.mass, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, self.volume,
                            self.p_over_rho2, self.density_excess, self.fluid_flag)
 

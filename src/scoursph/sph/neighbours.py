@@ -121,10 +121,7 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
                     j = sorted_ids[s]
                     if j == i:
                         continue
-                    dx = x[i] - x[j]
-                    if periodic:
-                        dx -= period_x * np.rint(dx / period_x)
-                    dz = z[i] - z[j]
+                    dx, dz = pair_offset(x, z, i, j, period_x)
                     if dx * dx + dz * dz < r2max:
                         room = moving + walls < width
                         if kind[j] == wall_kind:
@@ -168,7 +165,12 @@ def cell_sort_order(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins):
 @njit(inline="always", cache=True)
 def pair_offset(x, z, i, j, period_x):
     """Separation x_i - x_j, z_i - z_j with the minimum-image convention if periodic in x. [m]"""
-    dx = x[i] - x[j]
+    return minimum_image(x[i] - x[j], period_x), z[i] - z[j]
+
+
+@njit(inline="always", cache=True)
+def minimum_image(dx, period_x):
+    """dx folded into [-period_x / 2, period_x / 2] if period_x > 0 (periodic in x). [m]"""
     if period_x > 0.0:
         dx -= period_x * np.rint(dx / period_x)
-    return dx, z[i] - z[j]
+    return dx

@@ -14,69 +14,147 @@ into the wall, n being the unit vector from the wall particle towards its fluid 
   wall (the velocity vanishes on the wall surface), the mirror velocity for a free-slip wall.
 Walls are at rest.
 """
+import numpy as np
 from numba import njit, prange
 
 from .eos import density_from_pressure
 from .kernel import wendland_c2
-from .neighbours import pair_offset
+from .neighbours import minimum_image
+
+WALL_BLOCK = 32                 # wall particles swept side by side, one per vector lane
+SORT_WINDOW = 4 * WALL_BLOCK    # active walls regrouped by neighbour count within this window
+
+
+def wall_blocks(active_walls, neighbours, moving_count):
+    """Blocks of the wall sweep, built at each neighbour-list rebuild from the wall particles
+    ``active_walls`` (those with moving neighbours; ``quiet_walls`` for the others).
+
+    A wall particle has about 9 fluid neighbours, too few for a loop over its own neighbours
+    to vectorise; so the sweep takes WALL_BLOCK wall particles at a time and loops over their
+    k-th neighbours together. Within each SORT_WINDOW of consecutive active walls (close in
+    space, so they share fluid neighbours in cache) the walls are ordered by neighbour count,
+    so that the walls of a block have similar counts and few lanes idle.
+    Measured (2 threads, same-process A/B against the loop over each wall's own neighbours):
+    1.4x / 1.2x / 1.16x on the water-sediment dam break (5202 active walls), the sill at
+    dx = 2 mm (1944) and the dam break at 97k particles (1680).
+
+    Returns (lanes, lane_count, block_width, block_neighbours, sums): the wall particle of
+    each lane (n_blocks x WALL_BLOCK; the last block is padded with lanes of count 0), its
+    moving-neighbour count, the largest count in each block, the neighbour of each lane at
+    each depth k (n_blocks x width x WALL_BLOCK, entries past a lane's count repeat a valid
+    index) and the sweep's work array (n_blocks x 9 x WALL_BLOCK).
+    """
+    n_blocks = -(-len(active_walls) // WALL_BLOCK)
+    width = int(moving_count[active_walls].max()) if len(active_walls) else 0
+    lanes = np.empty((n_blocks, WALL_BLOCK), dtype=np.int64)
+    lane_count = np.empty((n_blocks, WALL_BLOCK), dtype=np.int32)
+    block_width = np.empty(n_blocks, dtype=np.int64)
+    block_neighbours = np.empty((n_blocks, width, WALL_BLOCK), dtype=np.uint32)
+    fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, block_width,
+                     block_neighbours)
+    return lanes, lane_count, block_width, block_neighbours, np.empty((n_blocks, 9, WALL_BLOCK))
+
+
+@njit(parallel=True, cache=True)
+def fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, block_width,
+                     block_neighbours):
+    """Fill the arrays of ``wall_blocks``."""
+    n_active = len(active_walls)
+    n_blocks = lanes.shape[0]
+    blocks_per_window = SORT_WINDOW // WALL_BLOCK
+    for window in prange(-(-n_blocks // blocks_per_window)):
+        start = window * SORT_WINDOW
+        stop = min(start + SORT_WINDOW, n_active)
+        order = np.argsort(moving_count[active_walls[start:stop]])
+        for b in range(window * blocks_per_window,
+                       min((window + 1) * blocks_per_window, n_blocks)):
+            widest = 0
+            for lane in range(WALL_BLOCK):
+                a = b * WALL_BLOCK + lane
+                if a < n_active:
+                    i = active_walls[start + order[a - start]]
+                    count = moving_count[i]
+                else:                                  # padding lane: contributes nothing
+                    i = active_walls[n_active - 1]
+                    count = 0
+                lanes[b, lane] = i
+                lane_count[b, lane] = count
+                widest = max(widest, count)
+                for k in range(block_neighbours.shape[1]):
+                    block_neighbours[b, k, lane] = neighbours[i, min(k, max(count - 1, 0))]
+            block_width[b] = widest
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def wall_sweep(active_walls, x, z, u, w, rho, p, rho_ref, neighbours, moving_count, h,
-               period_x, gx, gz, sound_speed, slip_sign, clamp_negative, u_grad, w_grad,
-               u_mirror, w_mirror):
-    """Set pressure, density and ghost velocity of the wall particles ``active_walls`` (those
-    with moving neighbours, ``quiet_walls`` for the others).
+def wall_sweep(lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w, rho, p,
+               rho_ref, h, period_x, gx, gz, sound_speed, slip_sign, clamp_negative, u_grad,
+               w_grad, u_mirror, w_mirror):
+    """Set pressure, density and ghost velocities of the active wall particles, swept in the
+    blocks of ``wall_blocks``.
 
     slip_sign = -1 for no-slip walls, +1 for free-slip walls. The ghost arrays of moving
-    particles are not written: the sweeps read u, w for them. Units: SI. fastmath: 1.7x
-    (0.078 -> 0.045 ms, 97k-particle dam break, 2 threads; pressures equal to 5e-16 of the
-    largest), since the sums over the few fluid neighbours may then be reordered.
+    particles are not written: the sweeps read u, w for them. Units: SI. fastmath lets the
+    sums be reordered (the per-wall loop it replaced gained 1.7x from it, results equal to
+    5e-16 of the largest pressure).
     """
-    for a in prange(len(active_walls)):
-        i = active_walls[a]
-        weight = 0.0
-        p_sum = 0.0
-        head = 0.0
-        u_sum = 0.0
-        w_sum = 0.0
-        nx = 0.0
-        nz = 0.0
-        for k in range(moving_count[i]):     # the fluid around it (listed first in its row)
-            j = neighbours[i, k]
-            dx, dz = pair_offset(x, z, i, j, period_x)
-            wij = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
-            weight += wij
-            p_sum += p[j] * wij
-            head += rho[j] * (gx * dx + gz * dz) * wij
-            u_sum += u[j] * wij
-            w_sum += w[j] * wij
-            nx -= dx * wij
-            nz -= dz * wij
-        if weight > 0.0:
-            p_wall = (p_sum + head) / weight
-            if clamp_negative:
-                p_wall = max(p_wall, 0.0)
-            u_mean = u_sum / weight
-            w_mean = w_sum / weight
-            norm = max((nx * nx + nz * nz) ** 0.5, 1e-300)
-            normal = (u_mean * nx + w_mean * nz) / (norm * norm)
-            u_mirror[i] = u_mean - 2.0 * normal * nx
-            w_mirror[i] = w_mean - 2.0 * normal * nz
-            if slip_sign < 0.0:
-                u_grad[i] = -u_mean
-                w_grad[i] = -w_mean
-            else:
-                u_grad[i] = u_mirror[i]
-                w_grad[i] = w_mirror[i]
+    for b in prange(lanes.shape[0]):
+        for lane in range(WALL_BLOCK):
+            for q in range(7):
+                sums[b, q, lane] = 0.0
+            sums[b, 7, lane] = x[lanes[b, lane]]
+            sums[b, 8, lane] = z[lanes[b, lane]]
+        for k in range(block_width[b]):
+            for lane in range(WALL_BLOCK):      # the k-th fluid neighbour of each wall
+                j = block_neighbours[b, k, lane]
+                dx = minimum_image(sums[b, 7, lane] - x[j], period_x)
+                dz = sums[b, 8, lane] - z[j]
+                wij = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
+                if k >= lane_count[b, lane]:
+                    wij = 0.0
+                sums[b, 0, lane] += wij
+                sums[b, 1, lane] += p[j] * wij
+                sums[b, 2, lane] += rho[j] * (gx * dx + gz * dz) * wij
+                sums[b, 3, lane] += u[j] * wij
+                sums[b, 4, lane] += w[j] * wij
+                sums[b, 5, lane] -= dx * wij
+                sums[b, 6, lane] -= dz * wij
+        for lane in range(WALL_BLOCK):
+            if lane_count[b, lane] > 0:
+                set_wall(lanes[b, lane], sums[b, 0, lane], sums[b, 1, lane] + sums[b, 2, lane],
+                         sums[b, 3, lane], sums[b, 4, lane], sums[b, 5, lane], sums[b, 6, lane],
+                         rho_ref, sound_speed, slip_sign, clamp_negative, p, rho, u_grad,
+                         w_grad, u_mirror, w_mirror)
+
+
+@njit(inline="always", cache=True)
+def set_wall(i, weight, pressure_sum, u_sum, w_sum, nx, nz, rho_ref, sound_speed, slip_sign,
+             clamp_negative, p, rho, u_grad, w_grad, u_mirror, w_mirror):
+    """Wall particle i from its kernel-weighted sums: weight sum_f W, pressure_sum
+    sum_f [p_f + rho_f (g . x_wf)] W, velocity sums, and (nx, nz) = sum_f (x_f - x_w) W."""
+    if weight > 0.0:
+        p_wall = pressure_sum / weight
+        if clamp_negative:
+            p_wall = max(p_wall, 0.0)
+        u_mean = u_sum / weight
+        w_mean = w_sum / weight
+        norm = max((nx * nx + nz * nz) ** 0.5, 1e-300)
+        normal = (u_mean * nx + w_mean * nz) / (norm * norm)
+        u_mirror[i] = u_mean - 2.0 * normal * nx
+        w_mirror[i] = w_mean - 2.0 * normal * nz
+        if slip_sign < 0.0:
+            u_grad[i] = -u_mean
+            w_grad[i] = -w_mean
         else:
-            p_wall = 0.0
-            u_grad[i] = 0.0
-            w_grad[i] = 0.0
-            u_mirror[i] = 0.0
-            w_mirror[i] = 0.0
-        p[i] = p_wall
-        rho[i] = density_from_pressure(p_wall, rho_ref[i], sound_speed)
+            u_grad[i] = u_mirror[i]
+            w_grad[i] = w_mirror[i]
+    else:
+        p_wall = 0.0
+        u_grad[i] = 0.0
+        w_grad[i] = 0.0
+        u_mirror[i] = 0.0
+        w_mirror[i] = 0.0
+    p[i] = p_wall
+    rho[i] = density_from_pressure(p_wall, rho_ref[i], sound_speed)
 
 
 def quiet_walls(quiet, p, rho, rho_ref, u_grad, w_grad, u_mirror, w_mirror) -> None:

@@ -1,0 +1,72 @@
+"""Blocked Adami wall sweep against the formula evaluated directly (walls module docstring),
+also across a periodic seam, with a partly filled last block and walls whose rows list fluid
+beyond the kernel support (the search radius is 2.2 h)."""
+import numpy as np
+import pytest
+
+from scoursph.sph.kernel import wendland_c2
+from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
+from scoursph.sph.walls import WALL_BLOCK, wall_blocks, wall_sweep
+
+WALL, FLUID = 1, 0
+H, RHO0, C = 0.015, 1000.0, 20.0
+GX, GZ = 0.0, -9.81
+
+
+def direct(i, x, z, u, w, rho, p, fluid, period):
+    """Pressure, ghost velocity (no-slip) and mirror velocity of wall particle i, summed over
+    every fluid particle within 2h (numpy, no neighbour list)."""
+    dx = x[i] - x[fluid]
+    if period > 0:
+        dx -= period * np.rint(dx / period)
+    dz = z[i] - z[fluid]
+    wij = np.array([wendland_c2(r, H) for r in np.hypot(dx, dz)])
+    weight = wij.sum()
+    p_wall = max((np.sum(p[fluid] * wij) + np.sum(rho[fluid] * (GX * dx + GZ * dz) * wij))
+                 / weight, 0.0)
+    v = np.array([np.sum(u[fluid] * wij), np.sum(w[fluid] * wij)]) / weight
+    normal = -np.array([np.sum(dx * wij), np.sum(dz * wij)])
+    normal /= np.linalg.norm(normal)
+    mirror = v - 2.0 * np.dot(v, normal) * normal
+    return p_wall, -v, mirror
+
+
+@pytest.mark.parametrize("period", [0.0, 1.0])
+def test_blocked_wall_sweep_equals_direct_sum(period):
+    rng = np.random.default_rng(3)
+    n_wall, n_fluid = 3 * WALL_BLOCK + 7, 1200            # the last block partly filled
+    x = np.concatenate([rng.uniform(0.0, 1.0, n_wall), rng.uniform(0.0, 1.0, n_fluid)])
+    z = np.concatenate([rng.uniform(-0.03, 0.0, n_wall), rng.uniform(0.0, 0.2, n_fluid)])
+    kind = np.array([WALL] * n_wall + [FLUID] * n_fluid, dtype=np.int8)
+    n = len(x)
+    u, w = rng.normal(size=n), rng.normal(size=n)
+    rho = RHO0 + rng.uniform(-5.0, 5.0, n)
+    p = C**2 * (rho - RHO0)
+    rho_ref = np.full(n, RHO0)
+    radius = 2.2 * H
+    ncx, ncz = int(1.0 / radius), int(0.23 / radius)
+    neighbours, count, moving_count = allocate_neighbour_table(n, 160)
+    build_neighbour_list(x, z, kind, WALL, n, 0.0, -0.03, 1.0 / ncx, 0.23 / ncz, ncx, ncz,
+                         radius, period, neighbours, count, moving_count,
+                         allocate_bins(n, ncx, ncz))
+    fluid = np.flatnonzero(kind == FLUID)
+    support = np.array([np.any(np.hypot(
+        (x[i] - x[fluid]) - (period * np.rint((x[i] - x[fluid]) / period) if period else 0.0),
+        z[i] - z[fluid]) < 2.0 * H) for i in range(n_wall)])
+    active = np.flatnonzero((kind == WALL) & (moving_count > 0))
+    assert len(active) > 2 * WALL_BLOCK and np.any(~support[active])   # some only in the skin
+    u_grad, w_grad, u_mirror, w_mirror = (np.full(n, np.nan) for _ in range(4))
+    wall_sweep(*wall_blocks(active, neighbours, moving_count), x, z, u, w, rho, p, rho_ref, H,
+               period, GX, GZ, C, -1.0, True, u_grad, w_grad, u_mirror, w_mirror)
+    for i in active:
+        if not support[i]:       # fluid in the skin only: no weight, wall at rest, p = 0
+            assert p[i] == 0.0 and u_grad[i] == 0.0 and u_mirror[i] == 0.0
+            continue
+        p_wall, ghost, mirror = direct(i, x, z, u, w, rho, p, fluid, period)
+        # tolerance: round-off of sums over about 10 terms, reordered by fastmath
+        assert p[i] == pytest.approx(p_wall, rel=1e-12, abs=1e-9)
+        assert rho[i] == pytest.approx(RHO0 + p_wall / C**2, rel=1e-14)
+        np.testing.assert_allclose([u_grad[i], w_grad[i]], ghost, rtol=1e-11, atol=1e-12)
+        np.testing.assert_allclose([u_mirror[i], w_mirror[i]], mirror, rtol=1e-11, atol=1e-12)
+    untouched = np.setdiff1d(np.arange(n_wall), active)
+    assert np.all(np.isnan(u_grad[untouched]))          # walls far from fluid: not swept
