@@ -7,8 +7,9 @@ warm-up: median of ``--calls`` calls. A pair interaction is one (i, j) entry of 
 table visited by the sweep (for the neighbour list: one entry written; its cell scan tests
 about 2.4 times as many candidates). The wall sweep visits the fluid neighbours of the wall
 particles that have some. With --scene, another scene (at --dx) is timed instead, and its
-components' sweeps too (k-epsilon, granular phase), each counted over the pairs of the
-non-wall particles. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
+components' sweeps too (k-epsilon, granular phase), each counted over the pairs it visits
+in the rows of the non-wall particles (``pair_sweeps`` of the component; its per-particle
+hooks get no pair rate). Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
 import argparse
 import statistics
@@ -66,11 +67,13 @@ def main():
         "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s), int(count.sum())),
         "forces (continuity, momentum, XSPH)": (lambda: m.sweep_forces(s), moving_pairs),
     }
+    row_pairs = {"all": moving_pairs, "moving": int(m.moving_count[:n][~wall].sum())}
     for component in m.components:          # k-epsilon, granular phase (other scenes)
         for hook in ("after_geometry", "viscosity", "after_forces"):
-            if hasattr(component, hook):
+            if hasattr(component, hook):    # per-particle hooks: no pair rate
+                pairs = row_pairs.get(getattr(component, "pair_sweeps", {}).get(hook), 0)
                 sweeps[f"{type(component).__name__}.{hook}"] = (
-                    lambda c=component, k=hook: getattr(c, k)(m, s), moving_pairs)
+                    lambda c=component, k=hook: getattr(c, k)(m, s), pairs)
     builds, steps = m.builds, m.steps_done
     step_ms = median_ms(lambda: m.step(s), args.calls)
     rebuilds_per_step = (m.builds - builds) / (m.steps_done - steps)

@@ -20,6 +20,8 @@ class GranularPhase:
     """Sediment as a viscoplastic continuum with concentration-blended viscosity (Eqs. 3-6)."""
 
     needs_velocity_gradient = True
+    # the hooks that sweep neighbour pairs, and which part of each row they visit
+    pair_sweeps = {"after_geometry": "moving"}
 
     def __init__(self, scene):
         prm = scene.sediment

@@ -15,7 +15,8 @@ has no turbulence component and runs no k-epsilon work at all.
 Component hooks (all optional): ``initialise(model, s)``, ``after_geometry(model, s)``,
 ``viscosity(model, s)``, ``after_forces(model, s)``, ``save_step_start(model, s)``,
 ``advance(model, s, fraction_dt)``, ``end_of_step(model, s)`` (add or remove particles),
-``log_fields(model, s) -> dict``.
+``log_fields(model, s) -> dict``. ``pair_sweeps`` names the hooks that sweep neighbour pairs
+and which part of each row they visit ("all" or "moving"), for ``benchmarks/sweeps.py``.
 """
 import math
 

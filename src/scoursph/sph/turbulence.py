@@ -125,6 +125,8 @@ class KEpsilonTurbulence:
     """Model component: eddy viscosity of the water and transport of k and epsilon."""
 
     needs_velocity_gradient = True
+    # the hooks that sweep neighbour pairs, and which part of each row they visit
+    pair_sweeps = {"after_forces": "all"}
 
     def __init__(self, options: dict, dx: float):
         self.c = {**DEFAULTS, **options}
