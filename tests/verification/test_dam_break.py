@@ -17,6 +17,10 @@ starting from the incompressible pressure field at the instant of release (scene
   most at T = 0.8-1.5, and further the closer it gets to incompressible flow: 17.5 % / 14.7 %
   RMS at 80 across, 19.8 % / 16.6 % at Mach 0.05. (From the hydrostatic start the front was
   12.7 % / 10.3 % RMS: the spurious early tension held the column back.)
+The gap behaves like a late start of the experiments (a gate or diaphragm that takes time to
+open): compared as if they had started late by T = 0.28 (Martin & Moyce; 15 ms in their flume)
+or 0.21 (Koshizuka & Oka), the RMS falls to 3.3 % / 5.8 % (printed, not asserted:
+``post.surge.best_start_delay``).
 The RMS and max bounds asserted below are the measured performance with a small margin, NOT
 the issue's targets; the gap is reported in the issue note. Do not add dissipation to close it.
 """
@@ -25,7 +29,7 @@ import pandas as pd
 import pytest
 
 from scoursph.figures.dam_break_validation import plot_dam_break_validation
-from scoursph.post.surge import dam_break_series, relative_errors
+from scoursph.post.surge import best_start_delay, dam_break_series, relative_errors
 from scoursph.run import run_scene
 from scoursph.scene import load_scene
 
@@ -59,6 +63,12 @@ def test_surge_front_against_experiments(series_40, name, verification_dir):
     errors = front_errors(series_40, name)
     rms = float(np.sqrt(np.mean(errors**2)))
     print(f"{name}: front RMS {rms:.3f}, max {np.abs(errors).max():.3f}, signed {errors.round(3)}")
+    data = reference(name)
+    data = data[(data["T"] > 0) & (data["T"] <= 2.5)]
+    delay, rms_delayed = best_start_delay(series_40["T"], series_40["Z"], data["T"], data["Z"],
+                                          max_delay=0.6)
+    print(f"  diagnostic: an experiment started late by T = {delay:.2f} would leave "
+          f"RMS {rms_delayed:.3f}")
     assert rms <= 0.16          # measured 0.154 / 0.127; issue target 0.12 (not met)
     assert np.abs(errors).max() <= 0.21   # measured 0.202 / 0.188; issue target 0.18 (not met)
     assert np.mean(errors) > 0  # the weakly compressible inviscid solver runs ahead

@@ -48,3 +48,17 @@ def relative_errors(simulated_t, simulated_y, measured_t, measured_y) -> np.ndar
     """(sim - measured) / measured at the measured times (simulation linearly interpolated)."""
     sim = np.interp(measured_t, simulated_t, simulated_y)
     return (sim - np.asarray(measured_y)) / np.asarray(measured_y)
+
+
+def best_start_delay(simulated_t, simulated_y, measured_t, measured_y, max_delay: float,
+                     step: float = 0.01) -> tuple[float, float]:
+    """The delay d in [0, max_delay] (same units as t, grid of ``step``) that minimises the RMS
+    relative error of the simulation against the measurements taken as if at t - d, and that
+    RMS: how much of a gap a late start of the experiment (a gate that takes time to open)
+    would explain. A diagnostic, not a correction: the verification compares without delay."""
+    delays = np.arange(0.0, max_delay + 0.5 * step, step)
+    measured_t = np.asarray(measured_t, dtype=float)
+    rms = [float(np.sqrt(np.mean(relative_errors(simulated_t, simulated_y, measured_t - d,
+                                                 measured_y) ** 2))) for d in delays]
+    best = int(np.argmin(rms))
+    return float(delays[best]), rms[best]
