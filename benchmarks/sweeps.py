@@ -63,7 +63,7 @@ def main():
         "equation of state": (lambda: eos.pressure_from_density(
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(*m.wall_sweep_arguments),
-                          int(m.wall_blocks[1].sum())),
+                          int(m.wall_blocks.lane_count.sum())),
         "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s), int(count.sum())),
         "forces (continuity, momentum, XSPH)": (lambda: m.sweep_forces(s), moving_pairs),
     }

@@ -14,6 +14,9 @@ into the wall, n being the unit vector from the wall particle towards its fluid 
   wall (the velocity vanishes on the wall surface), the mirror velocity for a free-slip wall.
 Walls are at rest.
 """
+from typing import NamedTuple
+
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -25,7 +28,17 @@ WALL_BLOCK = 32                 # wall particles swept side by side, one per vec
 SORT_WINDOW = 4 * WALL_BLOCK    # active walls regrouped by neighbour count within this window
 
 
-def wall_blocks(active_walls, neighbours, moving_count):
+class WallBlocks(NamedTuple):
+    """The first arguments of ``wall_sweep`` (``wall_blocks``)."""
+    bounds: np.ndarray
+    lanes: np.ndarray
+    lane_count: np.ndarray
+    block_width: np.ndarray
+    block_neighbours: np.ndarray
+    sums: np.ndarray
+
+
+def wall_blocks(active_walls, neighbours, moving_count) -> WallBlocks:
     """Blocks of the wall sweep, built at each neighbour-list rebuild from the wall particles
     ``active_walls`` (those with moving neighbours; ``quiet_walls`` for the others).
 
@@ -35,14 +48,17 @@ def wall_blocks(active_walls, neighbours, moving_count):
     space, so they share fluid neighbours in cache) the walls are ordered by neighbour count,
     so that the walls of a block have similar counts and few lanes idle.
     Measured (2 threads, same-process A/B against the loop over each wall's own neighbours):
-    1.4x / 1.2x / 1.16x on the water-sediment dam break (5202 active walls), the sill at
-    dx = 2 mm (1944) and the dam break at 97k particles (1680).
+    1.79x / 1.15x / 1.19x on the water-sediment dam break (5202 active walls), the sill at
+    dx = 2 mm (1944) and the dam break at 97k particles (1680); then 1.38x / 1.34x / 1.10x
+    more from giving each thread an equal share of the work (``balanced_parts``).
 
-    Returns (lanes, lane_count, block_width, block_neighbours, sums): the wall particle of
-    each lane (n_blocks x WALL_BLOCK; the last block is padded with lanes of count 0), its
-    moving-neighbour count, the largest count in each block, the neighbour of each lane at
-    each depth k (n_blocks x width x WALL_BLOCK, entries past a lane's count repeat a valid
-    index) and the sweep's work array (n_blocks x 9 x WALL_BLOCK).
+    Returns WallBlocks: ``bounds``, the runs of blocks given to each thread
+    (``balanced_parts``, for the thread count at the rebuild); ``lanes``, the wall particle of
+    each lane (n_blocks x WALL_BLOCK; the last block is padded with lanes of count 0);
+    ``lane_count``, its moving-neighbour count; ``block_width``, the largest count in each
+    block; ``block_neighbours``, the neighbour of each lane at each depth k (n_blocks x width
+    x WALL_BLOCK, entries past a lane's count repeat a valid index); ``sums``, the sweep's work
+    array (n_blocks x 9 x WALL_BLOCK).
     """
     n_blocks = -(-len(active_walls) // WALL_BLOCK)
     width = int(moving_count[active_walls].max()) if len(active_walls) else 0
@@ -52,7 +68,9 @@ def wall_blocks(active_walls, neighbours, moving_count):
     block_neighbours = np.empty((n_blocks, width, WALL_BLOCK), dtype=np.uint32)
     fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, block_width,
                      block_neighbours)
-    return lanes, lane_count, block_width, block_neighbours, np.empty((n_blocks, 9, WALL_BLOCK))
+    bounds = balanced_parts(block_width, max(min(numba.get_num_threads(), n_blocks), 1))
+    return WallBlocks(bounds, lanes, lane_count, block_width, block_neighbours,
+                      np.empty((n_blocks, 9, WALL_BLOCK)))
 
 
 @njit(parallel=True, cache=True)
@@ -86,9 +104,9 @@ def fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, 
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def wall_sweep(lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w, rho, p,
-               rho_ref, h, period_x, gx, gz, sound_speed, slip_sign, clamp_negative, u_grad,
-               w_grad, u_mirror, w_mirror):
+def wall_sweep(bounds, lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w,
+               rho, p, rho_ref, h, period_x, gx, gz, sound_speed, slip_sign, clamp_negative,
+               u_grad, w_grad, u_mirror, w_mirror):
     """Set pressure, density and ghost velocities of the active wall particles, swept in the
     blocks of ``wall_blocks``.
 
@@ -97,33 +115,66 @@ def wall_sweep(lanes, lane_count, block_width, block_neighbours, sums, x, z, u, 
     sums be reordered (the per-wall loop it replaced gained 1.7x from it, results equal to
     5e-16 of the largest pressure).
     """
-    for b in prange(lanes.shape[0]):
-        for lane in range(WALL_BLOCK):
-            for q in range(7):
-                sums[b, q, lane] = 0.0
-            sums[b, 7, lane] = x[lanes[b, lane]]
-            sums[b, 8, lane] = z[lanes[b, lane]]
-        for k in range(block_width[b]):
-            for lane in range(WALL_BLOCK):      # the k-th fluid neighbour of each wall
-                j = block_neighbours[b, k, lane]
-                dx = minimum_image(sums[b, 7, lane] - x[j], period_x)
-                dz = sums[b, 8, lane] - z[j]
-                wij = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
-                if k >= lane_count[b, lane]:
-                    wij = 0.0
-                sums[b, 0, lane] += wij
-                sums[b, 1, lane] += p[j] * wij
-                sums[b, 2, lane] += rho[j] * (gx * dx + gz * dz) * wij
-                sums[b, 3, lane] += u[j] * wij
-                sums[b, 4, lane] += w[j] * wij
-                sums[b, 5, lane] -= dx * wij
-                sums[b, 6, lane] -= dz * wij
-        for lane in range(WALL_BLOCK):
-            if lane_count[b, lane] > 0:
-                set_wall(lanes[b, lane], sums[b, 0, lane], sums[b, 1, lane] + sums[b, 2, lane],
-                         sums[b, 3, lane], sums[b, 4, lane], sums[b, 5, lane], sums[b, 6, lane],
-                         rho_ref, sound_speed, slip_sign, clamp_negative, p, rho, u_grad,
-                         w_grad, u_mirror, w_mirror)
+    for part in prange(len(bounds) - 1):
+        for b in range(bounds[part], bounds[part + 1]):
+            sweep_block(b, lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w,
+                        rho, p, rho_ref, h, period_x, gx, gz, sound_speed, slip_sign,
+                        clamp_negative, u_grad, w_grad, u_mirror, w_mirror)
+
+
+@njit(cache=True)
+def balanced_parts(block_width, parts):
+    """Bounds of ``parts`` runs of consecutive blocks with about equal work, one run per
+    thread. Split evenly by count, the threads got unequal shares: walls deep in the bed have
+    few fluid neighbours (sill, dx = 2 mm: 29 % and 71 % of the pairs on 2 threads).
+    A block's work is taken as its width plus 2 (zeroing and finishing its lanes)."""
+    n_blocks = len(block_width)
+    bounds = np.full(parts + 1, n_blocks, dtype=np.int64)
+    bounds[0] = 0
+    total = 0
+    for b in range(n_blocks):
+        total += block_width[b] + 2
+    done = 0
+    part = 1
+    for b in range(n_blocks):
+        done += block_width[b] + 2
+        while part < parts and done * parts >= part * total:
+            bounds[part] = b + 1
+            part += 1
+    return bounds
+
+
+@njit(inline="always", cache=True)
+def sweep_block(b, lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w, rho, p,
+                rho_ref, h, period_x, gx, gz, sound_speed, slip_sign, clamp_negative, u_grad,
+                w_grad, u_mirror, w_mirror):
+    """The wall particles of block b (``wall_sweep``)."""
+    for lane in range(WALL_BLOCK):
+        for q in range(7):
+            sums[b, q, lane] = 0.0
+        sums[b, 7, lane] = x[lanes[b, lane]]
+        sums[b, 8, lane] = z[lanes[b, lane]]
+    for k in range(block_width[b]):
+        for lane in range(WALL_BLOCK):      # the k-th fluid neighbour of each wall
+            j = block_neighbours[b, k, lane]
+            dx = minimum_image(sums[b, 7, lane] - x[j], period_x)
+            dz = sums[b, 8, lane] - z[j]
+            wij = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
+            if k >= lane_count[b, lane]:
+                wij = 0.0
+            sums[b, 0, lane] += wij
+            sums[b, 1, lane] += p[j] * wij
+            sums[b, 2, lane] += rho[j] * (gx * dx + gz * dz) * wij
+            sums[b, 3, lane] += u[j] * wij
+            sums[b, 4, lane] += w[j] * wij
+            sums[b, 5, lane] -= dx * wij
+            sums[b, 6, lane] -= dz * wij
+    for lane in range(WALL_BLOCK):
+        if lane_count[b, lane] > 0:
+            set_wall(lanes[b, lane], sums[b, 0, lane], sums[b, 1, lane] + sums[b, 2, lane],
+                     sums[b, 3, lane], sums[b, 4, lane], sums[b, 5, lane], sums[b, 6, lane],
+                     rho_ref, sound_speed, slip_sign, clamp_negative, p, rho, u_grad,
+                     w_grad, u_mirror, w_mirror)
 
 
 @njit(inline="always", cache=True)
