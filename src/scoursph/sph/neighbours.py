@@ -39,11 +39,13 @@ class NeighbourOverflow(RuntimeError):
 
 def allocate_bins(capacity: int, ncx: int, ncz: int):
     """Work arrays of the counting sort (cell of each particle, cell starts, fill pointers,
-    sorted ids), allocated once: allocated afresh at every neighbour-list rebuild they cost
-    more than the sort itself (memory mapped and faulted in each time: 2.3 ms against 0.86 ms
-    per sort at 97k particles and 340k cells)."""
+    sorted ids) and of the neighbour scan (x, z and kind in sorted order), allocated once:
+    allocated afresh at every neighbour-list rebuild they cost more than the sort itself
+    (memory mapped and faulted in each time: 2.3 ms against 0.86 ms per sort at 97k particles
+    and 340k cells)."""
     return (np.empty(capacity, dtype=np.int64), np.empty(ncx * ncz + 1, dtype=np.int64),
-            np.empty(ncx * ncz, dtype=np.int64), np.empty(capacity, dtype=np.int64))
+            np.empty(ncx * ncz, dtype=np.int64), np.empty(capacity, dtype=np.int64),
+            np.empty(capacity), np.empty(capacity), np.empty(capacity, dtype=np.int8))
 
 
 @njit(cache=True)
@@ -56,7 +58,7 @@ def bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins):
     grid are clamped to the border cells (the solver removes such particles before they get
     far).
     """
-    cell, cell_start, fill, sorted_ids = bins
+    cell, cell_start, fill, sorted_ids = bins[0], bins[1], bins[2], bins[3]
     for i in range(n):
         cx = min(max(int((x[i] - x_min) / cell_dx), 0), ncx - 1)
         cz = min(max(int((z[i] - z_min) / cell_dz), 0), ncz - 1)
@@ -98,12 +100,19 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     lists), a pair within round-off of the search radius being immaterial (kernel zero beyond 2h).
     """
     cell_start, sorted_ids = bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins)
+    sorted_x, sorted_z, sorted_kind = bins[4], bins[5], bins[6]
+    for s in prange(n):       # the candidates' data in scan order: read in sequence, 1.17x
+        sorted_x[s] = x[sorted_ids[s]]
+        sorted_z[s] = z[sorted_ids[s]]
+        sorted_kind[s] = kind[sorted_ids[s]]
     width = neighbours.shape[1]
     r2max = radius * radius
     periodic = period_x > 0.0
     for i in prange(n):
-        cx = min(max(int((x[i] - x_min) / cell_dx), 0), ncx - 1)
-        cz = min(max(int((z[i] - z_min) / cell_dz), 0), ncz - 1)
+        xi = x[i]
+        zi = z[i]
+        cx = min(max(int((xi - x_min) / cell_dx), 0), ncx - 1)
+        cz = min(max(int((zi - z_min) / cell_dz), 0), ncz - 1)
         moving = 0
         walls = 0              # written from the end of the row, moved after the moving ones
         for dcz in range(-1, 2):
@@ -118,13 +127,14 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
                     continue
                 c = jz * ncx + jx
                 for s in range(cell_start[c], cell_start[c + 1]):
-                    j = sorted_ids[s]
-                    if j == i:
-                        continue
-                    dx, dz = pair_offset(x, z, i, j, period_x)
+                    dx = minimum_image(xi - sorted_x[s], period_x)
+                    dz = zi - sorted_z[s]
                     if dx * dx + dz * dz < r2max:
+                        j = sorted_ids[s]
+                        if j == i:
+                            continue
                         room = moving + walls < width
-                        if kind[j] == wall_kind:
+                        if sorted_kind[s] == wall_kind:
                             if room:
                                 neighbours[i, width - 1 - walls] = j
                             walls += 1
