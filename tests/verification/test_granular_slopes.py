@@ -80,7 +80,7 @@ def test_collapsed_steep_slope_relaxes_to_the_friction_angle(tmp_path_factory):
                       "output.interval=0.5")
     angle = face_angle(last)
     print(f"60 deg bank after 5 s: face {angle:.1f} deg (phi = {PHI_DEG} deg)")
-    assert abs(angle - PHI_DEG) < 6.0      # angle of repose = phi within 6 deg (measured 42.5)
+    assert abs(angle - PHI_DEG) < 6.0    # angle of repose = phi within 6 deg (measured 42.5, 44.2)
 
 
 @pytest.mark.slow
