@@ -33,7 +33,14 @@ The jump's-frame ratio depends on the toe's drift, which differs between realiza
 chaotic flow (round-off differences of 1e-16 grow to 4e-6 m in 3000 steps): after the sweep
 changes of the third session, two more runs of this test gave 0.959 (toe +0.05 m/s; code of
 477794a..8d0a67d) and 0.931 (toe +0.024 m/s, 3cd2233: fails the 5 % bound), with 0.929 and
-0.926 in the fixed frame. The bound below is the issue's target; it is not met in every run.
+0.926 in the fixed frame. On the fourth session's code (blocked wall sweep) this test gave
+0.936 (toe +0.048 m/s; 0.934 fixed): it fails the 5 % bound again.
+Why the realizations differ: a 24 s run of the same scene (CLI, fourth-session code) shows the
+tailgate's proportional-integral loop swinging the water in the domain through 224 -> 189 ->
+236 -> 179 kg/m (outlet depth median 0.111 / 0.140 / 0.100 m over 4-10 / 10-16 / 16-24 s),
+a period of about 12 s, longer than the 6 s this test averages over; the ratio in the jump's
+frame is 0.941 / 0.999 / 0.892 over those windows and 0.950 over 4-24 s (0.921 fixed).
+The bound below is the issue's target; it is not met in every run.
 
 Marked slow (about 22-37 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
 """
