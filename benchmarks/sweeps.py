@@ -5,7 +5,7 @@
 Times each sweep of ``Model.evaluate`` separately on the dam break (paper's method) after JIT
 warm-up: median of ``--calls`` calls. A pair interaction is one (i, j) entry of the neighbour
 table visited by the sweep (for the neighbour list: one entry written; its cell scan tests
-about 2.4 times as many candidates). The wall sweep visits the fluid neighbours of the wall
+about 2.4 times as many candidates; its time includes the wall sweep's blocks). The wall sweep visits the fluid neighbours of the wall
 particles that have some. With --scene, another scene (at --dx) is timed instead, and its
 components' sweeps too (k-epsilon, granular phase), each counted over the pairs it visits
 in the rows of the non-wall particles (``pair_sweeps`` of the component; its per-particle
@@ -22,7 +22,6 @@ import pandas as pd
 from scoursph.run import prepare
 from scoursph.scene import load_scene
 from scoursph.sph import eos, walls
-from scoursph.sph.neighbours import build_neighbour_list
 from scoursph.sph.state import KIND_WALL
 
 HERE = Path(__file__).resolve().parent
@@ -56,10 +55,9 @@ def main():
     count = m.count[:n].astype(np.int64)
     moving_pairs = int(count[~wall].sum())
     sweeps = {
-        # a full rebuild (find_neighbours itself rebuilds only every few steps)
-        "neighbour list (rebuild)": (lambda: build_neighbour_list(
-            s.x, s.z, s.kind, KIND_WALL, n, *m.grid.args(), m.search_radius, m.period_x,
-            m.neighbours, m.count, m.moving_count, m.bins), int(count.sum())),
+        # a full rebuild (find_neighbours itself rebuilds only every few steps), with the
+        # wall sweep's blocks
+        "neighbour list (rebuild)": (lambda: m.rebuild_neighbours(s), int(count.sum())),
         "equation of state": (lambda: eos.pressure_from_density(
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(*m.wall_sweep_arguments),

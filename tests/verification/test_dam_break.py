@@ -51,9 +51,14 @@ def series_40(tmp_path_factory):
     return dam_break_series(out, COLUMN_WIDTH)
 
 
-def front_errors(series, name):
+def front_data(name):
+    """The measured front for 0 < T <= 2.5 (the issue's range)."""
     data = reference(name)
-    data = data[(data["T"] > 0) & (data["T"] <= 2.5)]
+    return data[(data["T"] > 0) & (data["T"] <= 2.5)]
+
+
+def front_errors(series, name):
+    data = front_data(name)
     return relative_errors(series["T"], series["Z"], data["T"], data["Z"])
 
 
@@ -63,8 +68,7 @@ def test_surge_front_against_experiments(series_40, name, verification_dir):
     errors = front_errors(series_40, name)
     rms = float(np.sqrt(np.mean(errors**2)))
     print(f"{name}: front RMS {rms:.3f}, max {np.abs(errors).max():.3f}, signed {errors.round(3)}")
-    data = reference(name)
-    data = data[(data["T"] > 0) & (data["T"] <= 2.5)]
+    data = front_data(name)
     delay, rms_delayed = best_start_delay(series_40["T"], series_40["Z"], data["T"], data["Z"],
                                           max_delay=0.6)
     print(f"  diagnostic: an experiment started late by T = {delay:.2f} would leave "

@@ -142,6 +142,12 @@ class Model:
                 and max_displacement(n, s.x, s.z, self.x_at_build, self.z_at_build)
                 < 0.5 * self.skin):
             return
+        self.rebuild_neighbours(s)
+
+    def rebuild_neighbours(self, s: ParticleState) -> None:
+        """The Verlet list of the current positions, the blocks of the wall sweep and the
+        wall particles with no moving neighbour (``walls.quiet_walls``)."""
+        n = s.n
         largest = build_neighbour_list(s.x, s.z, s.kind, KIND_WALL, n, *self.grid.args(),
                                        self.search_radius, self.period_x, self.neighbours,
                                        self.count, self.moving_count, self.bins)

@@ -15,6 +15,7 @@ indices, one thread, 97k particles). The state arrays themselves are reordered b
 few steps (``cell_sort_order``) so that neighbours sit close in memory.
 """
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
@@ -37,15 +38,32 @@ class NeighbourOverflow(RuntimeError):
     """A particle has more neighbours than the table can hold (extreme compression)."""
 
 
-def allocate_bins(capacity: int, ncx: int, ncz: int):
-    """Work arrays of the counting sort (cell of each particle, cell starts, fill pointers,
-    sorted ids) and of the neighbour scan (x, z and kind in sorted order), allocated once:
-    allocated afresh at every neighbour-list rebuild they cost more than the sort itself
-    (memory mapped and faulted in each time: 2.3 ms against 0.86 ms per sort at 97k particles
-    and 340k cells)."""
-    return (np.empty(capacity, dtype=np.int64), np.empty(ncx * ncz + 1, dtype=np.int64),
-            np.empty(ncx * ncz, dtype=np.int64), np.empty(capacity, dtype=np.int64),
-            np.empty(capacity), np.empty(capacity), np.empty(capacity, dtype=np.int8))
+class Bins(NamedTuple):
+    """Work arrays of the counting sort and of the neighbour scan (``allocate_bins``)."""
+    cell: np.ndarray          # cell of each particle
+    cell_start: np.ndarray    # first sorted slot of each cell (ncell + 1)
+    fill: np.ndarray          # fill pointer of each cell
+    sorted_ids: np.ndarray    # particle ids by cell
+    sorted_x: np.ndarray      # x, z and kind in sorted order (the scan's candidates)
+    sorted_z: np.ndarray
+    sorted_kind: np.ndarray
+
+
+def allocate_bins(capacity: int, ncx: int, ncz: int) -> Bins:
+    """Work arrays allocated once: allocated afresh at every neighbour-list rebuild they cost
+    more than the sort itself (memory mapped and faulted in each time: 2.3 ms against 0.86 ms
+    per sort at 97k particles and 340k cells)."""
+    return Bins(np.empty(capacity, dtype=np.int64), np.empty(ncx * ncz + 1, dtype=np.int64),
+                np.empty(ncx * ncz, dtype=np.int64), np.empty(capacity, dtype=np.int64),
+                np.empty(capacity), np.empty(capacity), np.empty(capacity, dtype=np.int8))
+
+
+@njit(inline="always", cache=True)
+def cell_coordinates(x, z, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
+    """Column and row (cx, cz) of the cell holding the point (x, z), clamped to the grid
+    (recomputed by the scan: reading the sort's stored cell back was 1.5 % slower)."""
+    return (min(max(int((x - x_min) / cell_dx), 0), ncx - 1),
+            min(max(int((z - z_min) / cell_dz), 0), ncz - 1))
 
 
 @njit(cache=True)
@@ -58,10 +76,9 @@ def bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins):
     grid are clamped to the border cells (the solver removes such particles before they get
     far).
     """
-    cell, cell_start, fill, sorted_ids = bins[0], bins[1], bins[2], bins[3]
+    cell, cell_start, fill, sorted_ids = bins.cell, bins.cell_start, bins.fill, bins.sorted_ids
     for i in range(n):
-        cx = min(max(int((x[i] - x_min) / cell_dx), 0), ncx - 1)
-        cz = min(max(int((z[i] - z_min) / cell_dz), 0), ncz - 1)
+        cx, cz = cell_coordinates(x[i], z[i], x_min, z_min, cell_dx, cell_dz, ncx, ncz)
         cell[i] = cz * ncx + cx
     ncell = ncx * ncz
     cell_start[:] = 0
@@ -100,7 +117,7 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     lists), a pair within round-off of the search radius being immaterial (kernel zero beyond 2h).
     """
     cell_start, sorted_ids = bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins)
-    sorted_x, sorted_z, sorted_kind = bins[4], bins[5], bins[6]
+    sorted_x, sorted_z, sorted_kind = bins.sorted_x, bins.sorted_z, bins.sorted_kind
     for s in prange(n):       # the candidates' data in scan order: read in sequence, 1.17x
         sorted_x[s] = x[sorted_ids[s]]
         sorted_z[s] = z[sorted_ids[s]]
@@ -111,8 +128,7 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     for i in prange(n):
         xi = x[i]
         zi = z[i]
-        cx = min(max(int((xi - x_min) / cell_dx), 0), ncx - 1)
-        cz = min(max(int((zi - z_min) / cell_dz), 0), ncz - 1)
+        cx, cz = cell_coordinates(xi, zi, x_min, z_min, cell_dx, cell_dz, ncx, ncz)
         moving = 0
         walls = 0              # written from the end of the row, moved after the moving ones
         for dcz in range(-1, 2):
