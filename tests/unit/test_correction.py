@@ -23,7 +23,8 @@ def sweep(x, z, dx, h, u, w, min_determinant):
                          2 * h, 0.0, nb, cnt, moving, allocate_bins(n, ncx, ncz))
     out = {k: np.zeros(n) for k in ("m11", "m12", "m21", "m22", "dudx", "dudz", "dwdx", "dwdz")}
     volume = np.full(n, dx * dx)
-    geometry_sweep(n, x, z, volume, u, w, u, w, np.ones(n), nb, cnt, moving, h, 0.0,
+    geometry_sweep(np.arange(n, dtype=np.uint32), x, z, volume, u, w, u, w, np.ones(n), nb, cnt,
+                   moving, h, 0.0,
                    min_determinant, *out.values())   # all moving: no ghost velocities
     return out
 

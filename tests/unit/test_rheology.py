@@ -117,11 +117,12 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     rho = rho_ref + p0 / c**2
     mass = rho * dx * dx
     zero = np.zeros(n)
-    one = np.ones(n)     # also fluid_flag: every particle moves
+    one = np.ones(n)
     coef = 0.1 * h * c
     out = [np.zeros(n) for _ in range(5)]
-    args = (n, x, z, zero, zero, zero, zero, zero, zero, rho, np.full(n, p0), mass, mass / rho,
-            p0 / rho**2, rho - rho_ref, one, rho_ref,
+    every_particle_moves = np.arange(n, dtype=np.uint32)
+    args = (every_particle_moves, x, z, zero, zero, zero, zero, zero, zero, rho,
+            np.full(n, p0), mass, mass / rho, p0 / rho**2, rho - rho_ref, rho_ref,
             zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
             0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, *out)
     force_sweep(*args)

@@ -39,10 +39,15 @@ def corrected(i, gx, gz, m11, m12, m21, m22):
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def geometry_sweep(n, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbours, count,
+def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbours, count,
                    moving_count, h, period_x, min_determinant, m11, m12, m21, m22,
                    dudx, dudz, dwdx, dwdz):
-    """Renormalization matrix M_i and corrected velocity gradient for particles 0..n-1.
+    """Renormalization matrix M_i and corrected velocity gradient for the particles ``ids``.
+
+    ids (unsigned, as ``forces.force_sweep``'s moving_ids): the moving particles and the wall
+    particles with a moving neighbour, the only walls whose M and ghost-velocity gradient a
+    pair sweep reads (the list is symmetric). A wall particle away from the flow keeps its
+    last M.
 
     volume = m / rho [m^2]; the gradient sees the velocity u, w of moving particles
     (fluid_flag 1) and the ghost velocity u_grad, w_grad of wall particles (``walls``) [m/s],
@@ -50,7 +55,8 @@ def geometry_sweep(n, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbours
     det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch it off).
     Writes M (dimensionless) and grad v [1/s].
     """
-    for i in prange(n):
+    for t in prange(ids.size):
+        i = ids[t]
         moving = fluid_flag[i] != 0.0
         u_i = u[i] if moving else u_grad[i]
         w_i = w[i] if moving else w_grad[i]

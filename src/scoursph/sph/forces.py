@@ -95,12 +95,20 @@ def viscous_coefficient(mass_j, inv_rho_mean, nu_i, nu_j, a11, a12, a21, a22, m1
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass, volume,
-                p_over_rho2, density_excess, fluid_flag, rho_ref, nu, neighbours, count,
+def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
+                volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
                 alpha, xsph_coef, contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
-    """Rates of change for all non-wall particles among 0..n-1 (paper's method).
+    """Rates of change of the non-wall particles ``moving_ids`` (paper's method).
+
+    The loop runs over the moving particles' indices, not over 0..n-1 skipping walls: numba
+    splits a prange into equal index ranges, and the walls are not spread evenly along the
+    cell-sorted order (at 12.5k dam-break particles, the first half of 0..n-1 held 46 % of
+    the pairs; the halves of moving_ids hold 50.3 %: 1.09-1.12x on 2 threads there, 1.01-1.02x
+    at 97k). moving_ids is unsigned (uint32), else every use of i pays numba's negative-index
+    wraparound. Wall particles' rates are never written (``Model.rebuild_neighbours`` keeps
+    them at zero).
 
     laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).
@@ -108,7 +116,7 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
     paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
     [m^2/s^2] of the wall contact force. Writes a [m/s^2],
     D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume, p_over_rho2,
-    density_excess and fluid_flag are precomputed per particle (``pair_inputs``).
+    and density_excess are precomputed per particle (``pair_inputs``).
 
     Two pair loops per particle, over the rows' two parts (``build_neighbour_list``): the
     moving neighbours, with density diffusion and XSPH, and the wall neighbours, with the
@@ -123,14 +131,8 @@ def force_sweep(n, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
     viscosity_scale = alpha * sound_speed * h
-    for i in prange(n):
-        if fluid_flag[i] == 0.0:
-            ax[i] = 0.0
-            az[i] = 0.0
-            drho[i] = 0.0
-            xsph_u[i] = 0.0
-            xsph_w[i] = 0.0
-            continue
+    for t in prange(moving_ids.size):
+        i = moving_ids[t]
         # per-particle values, loaded once (the compiler cannot hoist them past the writes)
         u_i = u[i]
         w_i = w[i]

@@ -101,6 +101,8 @@ class Model:
         self.layout_at_build = -1
         self.wall_blocks = None            # the wall particles near moving ones, at each rebuild
         self.wall_sweep_arguments = None
+        self.moving_ids = None             # the non-wall particles, at each rebuild
+        self.geometry_ids = None           # ... and the wall particles near them
         self.builds = 0
         self.volume = np.zeros(capacity)
         self.p_over_rho2 = np.zeros(capacity)
@@ -155,7 +157,14 @@ class Model:
         self.z_at_build[:n] = s.z[:n]
         self.layout_at_build = s.layout
         wall = s.kind[:n] == KIND_WALL
+        # unsigned: an index read from a signed array gets numba's negative-index wraparound
+        # at every use (1 thread: 0.96x of the loop over 0..n-1 with int64, 0.99-1.00x with uint32)
+        self.moving_ids = np.flatnonzero(~wall).astype(np.uint32)
+        wall_ids = np.flatnonzero(wall)
+        for rate in (s.ax, s.az, s.drho, s.xsph_u, s.xsph_w):
+            rate[wall_ids] = 0.0        # the force sweep writes only the moving particles
         near_fluid = self.moving_count[:n] > 0
+        self.geometry_ids = np.flatnonzero(~wall | near_fluid).astype(np.uint32)
         self.wall_blocks = walls.wall_blocks(np.flatnonzero(wall & near_fluid),
                                              self.neighbours, self.moving_count)
         # built once per rebuild: assembled at each call, the 23 arguments cost 6 us, 12 % of
@@ -198,7 +207,7 @@ class Model:
     def sweep_geometry(self, s: ParticleState) -> None:
         """Renormalization matrices and the corrected velocity gradient, if anything needs them."""
         if self.needs_geometry:
-            geometry_sweep(s.n, s.x, s.z, self.volume, s.u, s.w, s.u_grad, s.w_grad,
+            geometry_sweep(self.geometry_ids, s.x, s.z, self.volume, s.u, s.w, s.u_grad, s.w_grad,
                            self.fluid_flag, self.neighbours, self.count, self.moving_count,
                            self.h, self.period_x, self.min_determinant,
                            s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz)
@@ -206,9 +215,9 @@ class Model:
     def sweep_forces(self, s: ParticleState) -> None:
         """Continuity, momentum and XSPH (``forces.force_sweep``) with the current nu."""
         n = s.n
-        forces.force_sweep(n, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror, s.w_mirror,
-                           s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
-                           self.density_excess, self.fluid_flag, s.rho_ref, s.nu,
+        forces.force_sweep(self.moving_ids, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror,
+                           s.w_mirror, s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
+                           self.density_excess, s.rho_ref, s.nu,
                            self.neighbours, self.count, self.moving_count, self.h, self.period_x,
                            s.m11, s.m12, s.m21, s.m22, 0.0 if self.stress_divergence else 1.0,
                            self.walls_only_push, self.local_wall, *self.gravity,
