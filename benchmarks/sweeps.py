@@ -62,7 +62,8 @@ def main():
             n, s.rho, s.rho_ref, s.kind, KIND_WALL, c, s.p), 0),
         "walls (Adami)": (lambda: walls.wall_sweep(*m.wall_sweep_arguments),
                           int(m.wall_blocks.lane_count.sum())),
-        "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s), int(count.sum())),
+        "geometry (renormalization, grad v)": (lambda: m.sweep_geometry(s),
+                                               int(count[m.geometry_ids].sum())),
         "forces (continuity, momentum, XSPH)": (lambda: m.sweep_forces(s), moving_pairs),
     }
     row_pairs = {"all": moving_pairs, "moving": int(m.moving_count[:n][~wall].sum())}

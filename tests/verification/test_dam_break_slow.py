@@ -1,6 +1,7 @@
-"""Dam break at 80 particles across: convergence of the front and robustness to T = 6.
+"""Dam break at 80 and 160 particles across: convergence of the front and robustness to T = 6.
 
-Marked slow (several minutes on 2 cores): run with ``pytest -m slow``.
+Marked slow (about 15 minutes on 2 cores; the 160-across run to T = 2.5, 59k particles, takes
+about 6): run with ``pytest -m slow``.
 """
 import numpy as np
 import pandas as pd
@@ -23,20 +24,51 @@ def run(tmp_path, dx, h_over_dx, t_end, interval=0.005):
     return run_scene(scene, tmp_path, progress=False)
 
 
+FRONT_TIMES = [1.0, 1.5, 2.0, 2.5]     # T at which the fronts are compared
+
+
+@pytest.fixture(scope="module")
+def fronts(tmp_path_factory):
+    """Front Z at FRONT_TIMES for 40, 80 and 160 particles across a (h/dx = 1.5)."""
+    t_end = 2.5 * T_TO_SECONDS
+    result = {}
+    for across in (40, 80, 160):
+        out = tmp_path_factory.mktemp(f"dam_break_{across}")
+        assert run(out, A / across, 1.5, t_end).status == "complete"
+        series = dam_break_series(out, A)
+        result[across] = np.interp(FRONT_TIMES, series["T"], series["Z"])
+    print("front Z at T =", FRONT_TIMES, {k: v.round(4).tolist() for k, v in result.items()})
+    return result
+
+
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="issue 2 target not met: measured 1.9 / 1.2 / 2.2 / 0.9 % "
                                        "at T = 1 / 1.5 / 2 / 2.5 (the finer front is faster)")
-def test_front_converges_from_40_to_80_across(tmp_path):
-    t_end = 2.5 * T_TO_SECONDS
-    fronts = []
-    for dx in (A / 40, A / 80):
-        out = tmp_path / f"dx{dx:.5f}"
-        assert run(out, dx, 1.5, t_end).status == "complete"
-        series = dam_break_series(out, A)
-        fronts.append(np.interp([1.0, 1.5, 2.0, 2.5], series["T"], series["Z"]))
-    change = np.abs(fronts[1] - fronts[0]) / fronts[1]
-    print("front Z at T = 1, 1.5, 2, 2.5:", fronts, "relative change", change)
+def test_front_converges_from_40_to_80_across(fronts):
+    change = np.abs(fronts[80] - fronts[40]) / fronts[80]
+    print("relative change 40 -> 80 across:", change.round(4))
     assert change.max() < 0.02      # issue 2: 40 -> 80 across changes the front by < 2 %
+
+
+@pytest.mark.slow
+def test_front_changes_shrink_with_refinement(fronts):
+    """Self-convergence: halving dx again (80 -> 160 across) changes the front less than the
+    step before (40 -> 80) at every T, and the observed order log2(|Z80 - Z40| / |Z160 - Z80|)
+    is printed with the Richardson estimate of the converged front (order 1).
+
+    Measured (2026-12-15, CLI runs of the same settings): Z = 1.539 / 1.568 / 1.564 at T = 1,
+    2.070 / 2.096 / 2.094 at T = 1.5, 2.704 / 2.766 / 2.708 at T = 2 and 3.344 / 3.378 / 3.354
+    at T = 2.5 for 40 / 80 / 160 across. The front has converged to 0.25 % / 0.09 % at
+    T = 1 / 1.5; at T = 2 the 80-across front runs ahead of both others (from T = 1.7 on), the
+    changes are 2.24 % then 2.15 % and the bound holds by a small margin (0.058 < 0.062).
+    Against the data the 160-across front gives RMS 17.0 % (Martin & Moyce) and 14.2 %
+    (Koshizuka & Oka), as at 80 across (17.5 % / 14.7 %)."""
+    coarse = np.abs(fronts[80] - fronts[40])
+    fine = np.abs(fronts[160] - fronts[80])
+    print("relative change 80 -> 160 across:", (fine / fronts[160]).round(4),
+          "observed order:", np.log2(coarse / fine).round(2),
+          "Richardson Z (order 1):", (2 * fronts[160] - fronts[80]).round(4))
+    assert np.all(fine < coarse)
 
 
 @pytest.mark.slow

@@ -11,6 +11,7 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from ..sph.neighbours import SEARCH_RADIUS_IN_H
 from .lattice import shape_vertices
 from .release import RELEASED_FACES
 from .schema import MATERIAL, NUMERICS_DEFAULTS, SCENE_SCHEMA
@@ -180,13 +181,13 @@ def _check_consistency(config: dict) -> None:
     if config["output"]["interval"] > config["output"]["end_time"]:
         raise SceneError("'output.interval' must not exceed 'output.end_time'")
     if d.get("periodic_x", False):
-        # 3 cells of the neighbour search, (2 + skin) h = 2.2 h wide (sph.model.SKIN_IN_H):
-        # with fewer, a cell would be scanned twice across the periodic seam
-        cells = (d["x_max"] - d["x_min"]) / (2.2 * config["resolution"]["dx"]
+        # 3 cells of the neighbour search, (2 + skin) h wide: with fewer, a cell would be
+        # scanned twice across the periodic seam
+        cells = (d["x_max"] - d["x_min"]) / (SEARCH_RADIUS_IN_H * config["resolution"]["dx"]
                                              * config["resolution"]["h_over_dx"])
         if cells < 3:
             raise SceneError("'domain' periodic in x must be at least 3 neighbour-search cells "
-                             "(6.6 h) long")
+                             f"({3 * SEARCH_RADIUS_IN_H:g} h) long")
         spacing = (d["x_max"] - d["x_min"]) / config["resolution"]["dx"]
         if abs(spacing - round(spacing)) > 1e-6:
             raise SceneError("'resolution.dx' must divide the periodic length "

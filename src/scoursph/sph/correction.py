@@ -47,7 +47,7 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
     ids (unsigned, as ``forces.force_sweep``'s moving_ids): the moving particles and the wall
     particles with a moving neighbour, the only walls whose M and ghost-velocity gradient a
     pair sweep reads (the list is symmetric). A wall particle away from the flow keeps its
-    last M.
+    last M and velocity gradient (neither is written to the snapshots).
 
     volume = m / rho [m^2]; the gradient sees the velocity u, w of moving particles
     (fluid_flag 1) and the ghost velocity u_grad, w_grad of wall particles (``walls``) [m/s],

@@ -24,17 +24,13 @@ import numpy as np
 
 from . import eos, forces, integrator, timestep, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
-from .neighbours import (NeighbourOverflow, allocate_bins, allocate_neighbour_table,
+from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
+                         allocate_neighbour_table,
                          build_neighbour_list, cell_sort_order, max_displacement,
                          max_neighbours_for)
 from .open_boundaries import InflowBuffer, OutflowBuffer
 from .state import KIND_FLUID, KIND_WALL, ParticleState
 from .turbulence import KEpsilonTurbulence
-
-# Verlet skin of the neighbour list, in units of h: the list holds pairs closer than
-# (2 + SKIN_IN_H) h and is rebuilt after a displacement of SKIN_IN_H h / 2 (every ~4 steps at
-# Mach 0.1 and Courant 0.25).
-SKIN_IN_H = 0.2
 
 
 class UnstableRun(RuntimeError):
@@ -90,7 +86,7 @@ class Model:
         self.numerics = dict(scene.numerics)
         self.period_x = scene.period_x
         self.skin = SKIN_IN_H * self.h
-        self.search_radius = 2.0 * self.h + self.skin
+        self.search_radius = SEARCH_RADIUS_IN_H * self.h
         self.grid = CellGrid(scene.domain, self.search_radius, self.period_x)
         width = max_neighbours_for(scene.config["resolution"]["h_over_dx"] * self.search_radius
                                    / (2.0 * self.h))

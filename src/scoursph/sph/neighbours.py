@@ -20,6 +20,12 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit, prange
 
+# Verlet skin of the neighbour list, in units of h: the list holds pairs closer than
+# (2 + SKIN_IN_H) h and is rebuilt after a displacement of SKIN_IN_H h / 2 (every ~4 steps at
+# Mach 0.1 and Courant 0.25).
+SKIN_IN_H = 0.2
+SEARCH_RADIUS_IN_H = 2.0 + SKIN_IN_H     # the list's radius and the cells' least width
+
 
 def max_neighbours_for(h_over_dx: float) -> int:
     """Row width of the neighbour table: 2.2 times the lattice count inside 2h, plus margin."""
