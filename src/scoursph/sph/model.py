@@ -143,8 +143,10 @@ class Model:
         self.rebuild_neighbours(s)
 
     def rebuild_neighbours(self, s: ParticleState) -> None:
-        """The Verlet list of the current positions, the blocks of the wall sweep and the
-        wall particles with no moving neighbour (``walls.quiet_walls``)."""
+        """The Verlet list of the current positions and what follows from it: the index lists
+        of the force sweep (moving particles) and the geometry sweep (those and the walls near
+        them), the blocks of the wall sweep and the wall particles with no moving neighbour
+        (``walls.quiet_walls``)."""
         n = s.n
         largest = build_neighbour_list(s.x, s.z, s.kind, KIND_WALL, n, *self.grid.args(),
                                        self.search_radius, self.period_x, self.neighbours,

@@ -55,6 +55,12 @@ class ParticleState:
     arrays: dict = field(default_factory=dict)
     layout: int = 0     # incremented whenever particle indices change (append, remove, permute)
 
+    def __post_init__(self):
+        # the arrays as plain attributes too (s.x is s.arrays["x"]: the arrays are only ever
+        # changed in place): found without a call of __getattr__, which cost about 0.3 us for
+        # each of the ~150 array reads of a step
+        self.__dict__.update(self.arrays)
+
     def __getattr__(self, name):
         arrays = self.__dict__.get("arrays")
         if arrays is not None and name in arrays:
