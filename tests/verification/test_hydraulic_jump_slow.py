@@ -40,6 +40,8 @@ tailgate's proportional-integral loop swinging the water in the domain through 2
 236 -> 179 kg/m (outlet depth median 0.111 / 0.140 / 0.100 m over 4-10 / 10-16 / 16-24 s),
 a period of about 12 s, longer than the 6 s this test averages over; the ratio in the jump's
 frame is 0.941 / 0.999 / 0.892 over those windows and 0.950 over 4-24 s (0.921 fixed).
+The fifth session's code (force and geometry sweeps over index lists) gives the same states
+bit for bit, so the same realization: 0.936 / 0.934 again, toe +0.048 m/s; it fails.
 The bound below is the issue's target; it is not met in every run.
 
 Marked slow (about 22-37 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
