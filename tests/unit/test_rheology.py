@@ -124,7 +124,7 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     args = (every_particle_moves, x, z, zero, zero, zero, zero, zero, zero, rho,
             np.full(n, p0), mass, mass / rho, p0 / rho**2, rho - rho_ref, rho_ref,
             zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
-            0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, *out)
+            0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, *out)
     force_sweep(*args)
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
     scale = 2 * coef * np.ptp(rho_ref) / h

@@ -6,7 +6,7 @@ import pytest
 
 from scoursph.sph.kernel import wendland_c2
 from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
-from scoursph.sph.walls import WALL_BLOCK, balanced_parts, wall_blocks, wall_sweep
+from scoursph.sph.walls import WALL_BLOCK, balanced_parts, wall_blocks, wall_normals, wall_sweep
 
 WALL, FLUID = 1, 0
 H, RHO0, C = 0.015, 1000.0, 20.0
@@ -80,3 +80,33 @@ def test_balanced_parts_split_the_work_evenly():
     assert abs(work[0] - work[1]) <= 11              # within one block (at most 9 + 2)
     assert list(balanced_parts(width, 1)) == [0, 60]
     assert np.all(np.diff(balanced_parts(width[:3], 8)) >= 0)   # more parts than blocks
+
+
+def test_wall_normals_of_a_corner():
+    # an L-shaped wall, three layers of dx = h / 1.5: a bed (z < 0) and a left wall (x < 0).
+    # Reference: the geometry. On the bed's top layer, away from the corner, the surface normal
+    # is (0, 1); on the left wall's inner layer (0 < z, away from the bed) it is (1, 0); both
+    # exact by the lattice's mirror symmetry (1e-12). The middle layers have walls on both
+    # sides: no normal (the contact force stays radial there).
+    dx = H / 1.5
+    layers = -dx * (np.arange(3) + 0.5)
+    columns = dx * (np.arange(60) + 0.5)
+    bed = [(xc, zc) for xc in np.concatenate([layers[::-1], columns]) for zc in layers]
+    side = [(xc, zc) for xc in layers for zc in columns]
+    x, z = np.array(bed + side).T
+    n = len(x)
+    kind = np.full(n, WALL, dtype=np.int8)
+    ncx = ncz = int(0.8 / (2.2 * H)) + 1
+    nb, cnt, moving = allocate_neighbour_table(n, 80)
+    build_neighbour_list(x, z, kind, WALL, n, -0.1, -0.1, 2.2 * H, 2.2 * H, ncx, ncz, 2.2 * H,
+                         0.0, nb, cnt, moving, allocate_bins(n, ncx, ncz))
+    nx, nz = np.zeros(n), np.zeros(n)
+    wall_normals(np.arange(n, dtype=np.uint32), x, z, nb, cnt, moving, H, 0.0, nx, nz)
+    far = 4 * dx
+    bed_top = np.isclose(z, layers[0]) & (x > far) & (x < columns[-1] - far)
+    side_top = np.isclose(x, layers[0]) & (z > far) & (z < columns[-1] - far)
+    assert bed_top.sum() > 40 and side_top.sum() > 40
+    assert np.abs(nx[bed_top]).max() < 1e-12 and np.abs(nz[bed_top] - 1.0).max() < 1e-12
+    assert np.abs(nz[side_top]).max() < 1e-12 and np.abs(nx[side_top] - 1.0).max() < 1e-12
+    middle = np.isclose(z, layers[1]) & (x > far) & (x < columns[-1] - far)
+    assert np.all((nx[middle] == 0.0) & (nz[middle] == 0.0))

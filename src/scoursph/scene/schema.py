@@ -141,6 +141,9 @@ SCENE_SCHEMA = {
                 "wall_pressure": {"enum": ["push_only", "extrapolated", "local"]},
                 "wall_repulsion": {"type": "number", "minimum": 0, "maximum": 1,
                                    "description": "wall contact force D / c^2 (0: off)"},
+                "wall_contact": {"enum": ["radial", "normal"],
+                                 "description": "direction of the wall contact force: along "
+                                                "the pair (radial) or the wall normal"},
                 "renormalization": {"type": "boolean"},
                 "sort_every": {"type": "integer", "minimum": 1},
             },
@@ -217,6 +220,7 @@ NUMERICS_DEFAULTS = {
     "viscous_operator": "laplacian",
     "wall_pressure": "push_only",
     "wall_repulsion": 0.01,
+    "wall_contact": "radial",
     "renormalization": True,
     "sort_every": 20,
 }

@@ -99,7 +99,8 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
                 volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
-                alpha, xsph_coef, contact_radius, contact_coef, ax, az, drho, xsph_u, xsph_w):
+                alpha, xsph_coef, contact_radius, contact_coef, wall_nx, wall_nz,
+                ax, az, drho, xsph_u, xsph_w):
     """Rates of change of the non-wall particles ``moving_ids`` (paper's method).
 
     The loop runs over the moving particles' indices, not over 0..n-1 skipping walls: numba
@@ -114,7 +115,8 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).
     diffusion_coef = delta h c [m^2/s]; alpha: Monaghan artificial viscosity (0 in the
     paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
-    [m^2/s^2] of the wall contact force. Writes a [m/s^2],
+    [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
+    where the wall particle has one and along x_i - x_j where it is zero. Writes a [m/s^2],
     D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume, p_over_rho2,
     and density_excess are precomputed per particle (``pair_inputs``).
 
@@ -201,12 +203,19 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
             inv_contact = 1.0 / r2_contact
             ratio4 = (contact2 * inv_contact) ** 2
             push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) * inv_contact
+            # along the wall normal n (numerics.wall_contact = normal): (r . n) n, else r
+            n_x = wall_nx[j]
+            n_z = wall_nz[j]
+            has_normal = n_x * n_x + n_z * n_z          # 1 or 0
+            along = dx * n_x + dz * n_z
+            contact_x = has_normal * along * n_x + (1.0 - has_normal) * dx
+            contact_z = has_normal * along * n_z + (1.0 - has_normal) * dz
             # viscous Laplacian against the wall's ghost velocity (no-slip or free-slip)
             laplacian = laplacian_weight * viscous_coefficient(
                 mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
                 m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
-            acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * dx
-            acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * dz
+            acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * contact_x
+            acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * contact_z
         ax[i] = acc_x + gravity_x
         az[i] = acc_z + gravity_z
         drho[i] = rate

@@ -125,7 +125,13 @@ class Model:
         self.last_dt = 0.0       # [s], read by end-of-step hooks (the tailgate's clock)
 
     def initialise(self, s: ParticleState) -> None:
-        """Set component variables (k, eps, ...) of the initial state."""
+        """Set the wall normals (numerics.wall_contact = normal) and component variables
+        (k, eps, ...) of the initial state."""
+        if self.numerics["wall_contact"] == "normal":
+            self.rebuild_neighbours(s)
+            walls.wall_normals(np.flatnonzero(s.kind[:s.n] == KIND_WALL).astype(np.uint32),
+                               s.x, s.z, self.neighbours, self.count, self.moving_count,
+                               self.h, self.period_x, s.wall_nx, s.wall_nz)
         for hook in self._hooks("initialise"):
             hook(self, s)
 
@@ -221,7 +227,7 @@ class Model:
                            self.walls_only_push, self.local_wall, *self.gravity,
                            self.sound_speed, self.diffusion_coef,
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
-                           self.contact_radius, self.contact_coef,
+                           self.contact_radius, self.contact_coef, s.wall_nx, s.wall_nz,
                            s.ax, s.az, s.drho, s.xsph_u, s.xsph_w)
         if self.stress_divergence:
             forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)

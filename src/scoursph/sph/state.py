@@ -41,6 +41,9 @@ FLOAT_FIELDS = (
     # granular phase (used only by scenes with sediment): concentration c (Eq. 3) [-] and
     # strain-rate norm ||s|| (Eqs. 4-5) [1/s]
     "conc", "strain_rate",
+    # unit normal of the wall surface at a wall particle, out of the wall (numerics.wall_contact
+    # = normal; zero elsewhere and with the radial contact force) [-]
+    "wall_nx", "wall_nz",
 )
 INT_FIELDS = ("kind", "phase", "frozen")   # frozen = 1: held in place (granular phase)
 ID_FIELD = "pid"      # persistent particle id (int64), survives re-sorting

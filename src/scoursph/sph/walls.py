@@ -208,6 +208,37 @@ def set_wall(i, weight, pressure_sum, u_sum, w_sum, nx, nz, rho_ref, sound_speed
     rho[i] = density_from_pressure(p_wall, rho_ref[i], sound_speed)
 
 
+@njit(parallel=True, cache=True)
+def wall_normals(wall_ids, x, z, neighbours, count, moving_count, h, period_x,
+                 normal_x, normal_z):
+    """Unit normal of the wall surface at each wall particle ``wall_ids``, pointing out of
+    the wall, from the wall's own particles: the direction of sum_k (x_j - x_k) W_jk over the
+    wall neighbours k of j (the wall's mass lies behind its surface). Zero where that sum is
+    under a tenth of sum_k |x_j - x_k| W_jk, i.e. inside the wall, where the layers on both
+    sides cancel (the contact force then stays radial). Walls do not move: computed once."""
+    for t in prange(wall_ids.size):
+        j = wall_ids[t]
+        sum_x = 0.0
+        sum_z = 0.0
+        one_sided = 0.0
+        for k in range(moving_count[j], count[j]):
+            q = neighbours[j, k]
+            dx = minimum_image(x[j] - x[q], period_x)
+            dz = z[j] - z[q]
+            r = (dx * dx + dz * dz) ** 0.5
+            weight = wendland_c2(r, h)
+            sum_x += dx * weight
+            sum_z += dz * weight
+            one_sided += r * weight
+        norm = (sum_x * sum_x + sum_z * sum_z) ** 0.5
+        if norm > 0.1 * one_sided:
+            normal_x[j] = sum_x / norm
+            normal_z[j] = sum_z / norm
+        else:
+            normal_x[j] = 0.0
+            normal_z[j] = 0.0
+
+
 def quiet_walls(quiet, p, rho, rho_ref, u_grad, w_grad, u_mirror, w_mirror) -> None:
     """Wall particles without moving neighbours (indices ``quiet``): zero pressure,
     reference density, ghost velocities at rest: what ``wall_sweep`` gives a wall particle
