@@ -5,7 +5,9 @@ description: >
   (Belanger). The deep block starts at x = 0.45 m; the tailgate of the outflow buffer then
   holds the toe at x = 0.4 m (depth threshold (h1 + h2) / 2), as a flume operator would, so
   the outlet depth that holds the jump is a result to compare with Belanger. Free-slip bed:
-  the Belanger momentum balance assumes no bed shear. The upstream end is closed by a wall
+  the Belanger momentum balance assumes no bed shear, and the wall contact force acts along
+  the wall normal (wall_contact: normal; along the pair it dragged the water with 4 % of the
+  inflow momentum flux). The upstream end is closed by a wall
   so that a splash over the inlet cannot leave the domain.
 domain: {x_min: -0.15, x_max: 2.2, z_min: -0.05, z_max: 0.4}
 gravity: [0.0, -9.81]
@@ -24,5 +26,5 @@ outflow:
   - {x: 2.0, bed: 0.0, depth: 0.1342,
      tailgate: {toe_at: 0.4, toe_depth: 0.0821, gain: 0.05, reset_time: 2.0}}
 turbulence: {model: k_epsilon, velocity_scale: 1.899, length_scale: 0.0021, initial_intensity: 0.01}
-numerics: {wall_slip: free_slip}
+numerics: {wall_slip: free_slip, wall_contact: normal}
 output: {end_time: 10.0, interval: 0.1, log_every: 50}

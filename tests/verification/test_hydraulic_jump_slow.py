@@ -42,7 +42,17 @@ a period of about 12 s, longer than the 6 s this test averages over; the ratio i
 frame is 0.941 / 0.999 / 0.892 over those windows and 0.950 over 4-24 s (0.921 fixed).
 The fifth session's code (force and geometry sweeps over index lists) gives the same states
 bit for bit, so the same realization: 0.936 / 0.934 again, toe +0.048 m/s; it fails.
-The bound below is the issue's target; it is not met in every run.
+The cause (fifth session): the wall contact force, along the pair, dragged the water on the
+free-slip bed. Loading snapshots of that run into a model and sweeping with and without the
+wall pairs, the walls pushed the water between x = 0.1 and 1.7 m upstream with 7.3 N/m on
+average over t = 4-10 s (6.5 % of rho M1 = 112 N/m): contact force 4.6, wall pressure 2.1,
+viscous 0.24 N/m. That matches the unsteady momentum balance: M fell by 9.3 % of M1 between
+the two sections while the momentum stored between them grew at only 1.7 % of M1. The scene
+now sets numerics.wall_contact = normal (the contact force along the wall normal): a CLI run
+with this test's settings gives 1.002 in the jump's frame and 0.972 in the fixed frame, toe
+at 0.33-0.59 m (median 0.454, +0.037 m/s), tailgate outlet depth median 0.1345 m against
+Belanger's 0.1342 m, stored volume 0.168 -> 0.167 m^2, and the balance closes to 0.6 % of M1.
+The bound below is the issue's target.
 
 Marked slow (about 22-37 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
 """
