@@ -108,8 +108,8 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
     cell-sorted order (at 12.5k dam-break particles, the first half of 0..n-1 held 46 % of
     the pairs; the halves of moving_ids hold 50.3 %: 1.09-1.12x on 2 threads there, 1.01-1.02x
     at 97k). moving_ids is unsigned (uint32), else every use of i pays numba's negative-index
-    wraparound. Wall particles' rates are never written (``Model.rebuild_neighbours`` keeps
-    them at zero).
+    wraparound. Wall particles' rates are never written: they keep their allocated zeros, and
+    every reader (integrator, time step, freezing rule) skips walls.
 
     laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).

@@ -164,9 +164,6 @@ class Model:
         # unsigned: an index read from a signed array gets numba's negative-index wraparound
         # at every use (1 thread: 0.96x of the loop over 0..n-1 with int64, 0.99-1.00x with uint32)
         self.moving_ids = np.flatnonzero(~wall).astype(np.uint32)
-        wall_ids = np.flatnonzero(wall)
-        for rate in (s.ax, s.az, s.drho, s.xsph_u, s.xsph_w):
-            rate[wall_ids] = 0.0        # the force sweep writes only the moving particles
         near_fluid = self.moving_count[:n] > 0
         self.geometry_ids = np.flatnonzero(~wall | near_fluid).astype(np.uint32)
         self.wall_blocks = walls.wall_blocks(np.flatnonzero(wall & near_fluid),
