@@ -1,6 +1,7 @@
 """Command line: ``scoursph run SCENE.yaml --out DIR [--set key=value ...]`` and ``scoursph info``.
 
-Exit codes: 0 success, 2 invalid scene or arguments, 3 the run went unstable.
+Exit codes: 0 success, 2 invalid scene or arguments, 3 the run went unstable, 4 interrupted
+by SIGINT or SIGTERM (a checkpoint was written: rerun with --resume).
 """
 import argparse
 import os
@@ -8,6 +9,8 @@ import platform
 import sys
 
 from . import __version__
+
+EXIT_CODES = {"complete": 0, "unstable": 3, "interrupted": 4}
 
 
 def _info() -> int:
@@ -26,6 +29,7 @@ def _info() -> int:
 
 
 def _run(args) -> int:
+    from .io.checkpoints import CheckpointError
     from .run import run_scene
     from .scene import SceneError, load_scene
 
@@ -37,10 +41,16 @@ def _run(args) -> int:
     if args.threads:
         import numba
         numba.set_num_threads(args.threads)
-    summary = run_scene(scene, args.out, progress=not args.quiet)
+    try:
+        summary = run_scene(scene, args.out, progress=not args.quiet,
+                            checkpoint_dir=args.checkpoint_dir, resume=args.resume)
+    except CheckpointError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
     if summary.status != "complete":
-        print(f"error: {summary.message}; partial output kept in {args.out}", file=sys.stderr)
-        return 3
+        print(f"{'stopped' if summary.status == 'interrupted' else 'error'}: {summary.message}; "
+              f"partial output kept in {args.out}", file=sys.stderr)
+        return EXIT_CODES[summary.status]
     rate = summary.steps * summary.particles / max(summary.wall_time_s, 1e-9)
     print(f"{scene.name}: {summary.steps} steps to t = {summary.time:.4g} s in "
           f"{summary.wall_time_s:.1f} s wall ({rate / 1e6:.2f} M particle-steps/s), "
@@ -59,6 +69,10 @@ def build_parser() -> argparse.ArgumentParser:
                      help="override a scene key, e.g. --set resolution.dx=0.005 (repeatable)")
     run.add_argument("--threads", type=int, default=0, help="numba threads (default: all)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--checkpoint-dir", default=None,
+                     help="where checkpoints go (default: OUT/checkpoints)")
+    run.add_argument("--resume", action="store_true",
+                     help="continue from the newest checkpoint, if there is one")
     sub.add_parser("info", help="versions and threads")
     return parser
 

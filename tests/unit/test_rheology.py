@@ -10,6 +10,7 @@ from scoursph.sph import rheology
 from scoursph.sph.forces import force_sweep
 from scoursph.sph.granular import GranularPhase
 from scoursph.sph.model import Model, build_components, state_from_columns
+from scoursph.sph.pore_pressure import LocalSurfacePorePressure
 from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
 
 C1, C2, C3 = 0.3, 0.6, 0.99          # paper Sect. 2 (Ulrich et al. 2013)
@@ -178,5 +179,6 @@ def test_a_scene_with_sediment_has_the_paper_defaults():
     # paper Sect. 3.1: chi = 10 Pa, phi = 41 deg, eta_max = 0.01 m^2/s; c_f = 0.01; Eq. 6 c's
     assert (g.cohesion, g.eta_max, g.c_f, (g.c1, g.c2, g.c3)) == (10.0, 0.01, 0.01, (C1, C2, C3))
     assert abs(math.degrees(math.asin(g.sin_phi)) - 41.0) < 1e-12
-    # effective pressure: pore pressure rho_w g below the initial water surface z = 0.1 m
-    assert abs(g.pore_weight - 1000.0 * 9.81) < 1e-9 and abs(g.pore_level - 0.1) < 1e-12
+    # effective pressure: pore pressure rho_w |g| under the local free surface
+    assert isinstance(g.pore_model, LocalSurfacePorePressure)
+    assert abs(g.pore_model.pore_weight - 1000.0 * 9.81) < 1e-9

@@ -6,9 +6,22 @@ import pandas as pd
 
 
 class RunLog:
-    def __init__(self, run_dir: Path):
+    def __init__(self, run_dir: Path, resume_after_step: int | None = None):
+        """A new log; or, with ``resume_after_step``, the existing one with the lines after
+        that step (and any end-of-run event) dropped."""
         self.path = Path(run_dir) / "log.jsonl"
+        kept = []
+        if resume_after_step is not None and self.path.exists():
+            for line in self.path.read_text(encoding="utf-8").splitlines():
+                try:
+                    record = json.loads(line)
+                except json.JSONDecodeError:
+                    break                       # a line cut by the kill
+                if "event" in record or record.get("step", 0) > resume_after_step:
+                    break
+                kept.append(line + "\n")
         self.file = open(self.path, "w", encoding="utf-8")
+        self.file.writelines(kept)
 
     def write(self, record: dict) -> None:
         self.file.write(json.dumps(record) + "\n")

@@ -7,7 +7,8 @@ Layout of ``particles.h5`` (documented in docs/output-format.md):
                       [m/s], rho [kg/m^3], p [Pa], mass [kg], phase, kind, pid, and with a
                       turbulence model k [m^2/s^2], eps [m^2/s^3]
 The file is written as ``particles.h5.partial`` and renamed when the run completes, so a
-killed or failed run never leaves a file that looks finished.
+killed, interrupted or failed run never leaves a file that looks finished (its status
+attribute says ``interrupted`` or ``unstable``).
 """
 import json
 from pathlib import Path
@@ -24,16 +25,30 @@ CODES = ("phase", "kind", "pid")
 class SnapshotWriter:
     """Append snapshots during a run; ``finish`` writes the XDMF index and renames."""
 
-    def __init__(self, run_dir: Path, attrs: dict, turbulence: bool = False):
+    def __init__(self, run_dir: Path, attrs: dict, turbulence: bool = False,
+                 resume_at: float | None = None):
+        """A new ``particles.h5.partial``; or, with ``resume_at`` [s], the existing one with
+        the snapshots after that time dropped (a run resumed from its checkpoint there)."""
         self.final_path = Path(run_dir) / "particles.h5"
         self.partial_path = Path(run_dir) / "particles.h5.partial"
-        self.file = h5py.File(self.partial_path, "w")
+        self.turbulence = turbulence
+        self.index = []  # (name, time, count)
+        if resume_at is not None and self.partial_path.exists():
+            self.file = h5py.File(self.partial_path, "a")
+            self.group = self.file["snapshots"]
+            for name in sorted(self.group):
+                g = self.group[name]
+                if g.attrs["time"] > resume_at + 1e-12:
+                    del self.group[name]
+                else:
+                    self.index.append((name, float(g.attrs["time"]), g["position"].shape[0]))
+        else:
+            self.final_path.unlink(missing_ok=True)
+            self.file = h5py.File(self.partial_path, "w")
+            self.group = self.file.create_group("snapshots")
         for key, value in attrs.items():
             self.file.attrs[key] = value
         self.file.attrs["status"] = "running"
-        self.group = self.file.create_group("snapshots")
-        self.index = []  # (name, time, count)
-        self.turbulence = turbulence
 
     def write(self, time: float, step: int, columns: dict) -> None:
         """columns: x, z, u, w, rho, p, mass, phase, kind, pid for the live particles."""

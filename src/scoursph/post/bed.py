@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from scoursph.post.grid import crossing_height
+from scoursph.post.grid import GridSpec, crossing_height, interpolate_to_grid
 
 
 def bed_profile(grid: xr.Dataset, level: float = 0.5) -> xr.DataArray:
@@ -27,6 +27,31 @@ def bed_profile(grid: xr.Dataset, level: float = 0.5) -> xr.DataArray:
     if "time" in grid.attrs:
         profile = profile.assign_coords(time=float(grid.attrs["time"]))
     return profile
+
+
+MIN_MATERIAL_SUM = 0.1    # kernel sum below which a node counts as air [-]
+
+
+def bed_from_particles(x, z, volume, phase, h: float, grid: GridSpec,
+                       level: float = 0.5) -> np.ndarray:
+    """z_b(x) [m] on the columns of ``grid`` straight from particles (walls left out by the
+    caller): where the sediment share of the material, S_sediment / S, crosses ``level``.
+    Against a wall (the sill face) the kernel sum S falls below 1 and the fraction of
+    ``bed_profile``, S_sediment / max(S, 1), would put the bed too low there."""
+    grid_ds = interpolate_to_grid(x, z, volume, {}, h, grid, phase=phase)
+    kernel_sum = grid_ds["kernel_sum"].values
+    share = np.where(kernel_sum > MIN_MATERIAL_SUM,
+                     grid_ds["fraction_sediment"].values * np.maximum(kernel_sum, 1.0)
+                     / np.maximum(kernel_sum, MIN_MATERIAL_SUM), 0.0)
+    return crossing_height(share, grid.z, level)
+
+
+def scour_metrics_or_nan(x, z_b, z_ref, x_origin: float = 0.0) -> dict:
+    """``scour_metrics`` as a dict, NaN everywhere when there is no hole yet."""
+    try:
+        return asdict(scour_metrics(x, z_b, z_ref, x_origin))
+    except ValueError:
+        return {name: float("nan") for name in ScourMetrics.__dataclass_fields__}
 
 
 @dataclass(frozen=True)

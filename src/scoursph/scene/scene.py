@@ -85,6 +85,17 @@ class Scene:
         return max(tops) if tops else None
 
     @property
+    def initial_water_depth(self) -> float | None:
+        """Height from the lowest to the highest point of the initial water blocks [m]; None
+        for a dry scene."""
+        waters = {n for n, m in self.config["materials"].items() if m["phase"] == "water"}
+        heights = [shape_vertices(block)[:, 1] for block in self.config["fluid"]
+                   if block["material"] in waters]
+        if not heights:
+            return None
+        return float(max(h.max() for h in heights) - min(h.min() for h in heights))
+
+    @property
     def domain(self) -> dict:
         return self.config["domain"]
 

@@ -39,10 +39,12 @@ MATERIAL = {
             "description": "c1 < c2 < c3 of the viscosity blend, Eq. 6 [-]"},
         "yield_pressure": {"enum": ["effective", "total"], "default": "effective",
                            "description": "pressure in Eq. 4: total, or minus the hydrostatic "
-                                          "pore pressure below pore_water_level"},
-        "pore_water_level": {**NUMBER, "description": "still-water level of the hydrostatic "
-                                                      "pore pressure [m]; default: the initial "
-                                                      "water surface (no pore pressure if dry)"},
+                                          "pore pressure of the water above the particle"},
+        "pore_water_level": {**NUMBER, "description": "a fixed still-water level for the "
+                                                      "hydrostatic pore pressure [m]; default: "
+                                                      "the local free surface above each "
+                                                      "particle, updated every step "
+                                                      "(sph/pore_pressure.py)"},
         "freeze_unyielded": {"type": "boolean", "default": True,
                              "description": "hold unyielded bed particles at rest"},
     },
@@ -146,6 +148,10 @@ SCENE_SCHEMA = {
                                                 "the pair (radial) or the wall normal"},
                 "renormalization": {"type": "boolean"},
                 "sort_every": {"type": "integer", "minimum": 1},
+                "dt_collapse_fraction": {
+                    "type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1,
+                    "description": "stop the run when dt falls below this fraction of its "
+                                   "running mean (a collapsing step is a failure)"},
             },
         },
         "inflow": {"type": "array", "items": {
@@ -193,6 +199,10 @@ SCENE_SCHEMA = {
                 "c_mu": POSITIVE, "sigma_k": POSITIVE, "sigma_eps": POSITIVE,
                 "c_eps1": POSITIVE, "c_eps2": POSITIVE,
                 "wall_function": {"type": "boolean"},
+                "max_mixing_length": {
+                    **POSITIVE, "description": "upper bound l_max of the turbulent length "
+                    "c_mu^(3/4) k^(3/2) / eps [m] (eps >= c_mu^(3/4) k^(3/2) / l_max); "
+                    "default: kappa times the depth of the initial water"},
             },
         },
         "output": {
@@ -204,6 +214,40 @@ SCENE_SCHEMA = {
                 "interval": {**POSITIVE, "description": "snapshot interval [s]"},
                 "log_every": {"type": "integer", "minimum": 1},
                 "fields": {"type": "array", "items": {"type": "string"}},
+                "snapshot_windows": {
+                    "type": "array", "description": "extra snapshots, denser than interval",
+                    "items": {"type": "object", "additionalProperties": False,
+                              "required": ["from", "to", "interval"],
+                              "properties": {"from": NUMBER, "to": NUMBER,
+                                             "interval": POSITIVE}}},
+                "checkpoint_every_s": {**POSITIVE, "description": "wall-clock seconds "
+                                       "between checkpoints (default 300)"},
+                "progress_every_s": {**POSITIVE, "description": "wall-clock seconds between "
+                                     "progress lines when not on a terminal (default 5)"},
+                "bed": {
+                    "type": "object", "additionalProperties": False,
+                    "required": ["interval", "x_range", "z_range"],
+                    "description": "bed profile record z_b(x, t) (sediment fraction 0.5) and "
+                                   "scour metrics, written to records.h5",
+                    "properties": {
+                        "interval": {**POSITIVE, "description": "[s]"},
+                        "x_range": {**POINT, "description": "[x_min, x_max] of the record [m]"},
+                        "z_range": {**POINT, "description": "[z_min, z_max] of the record [m]"},
+                        "z_ref": {**NUMBER, "description": "original bed level [m] (default 0)"},
+                        "x_origin": {**NUMBER, "description": "sill position x_s is measured "
+                                                              "from [m] (default 0)"},
+                    }},
+                "probes": {
+                    "type": "object", "additionalProperties": False,
+                    "required": ["x", "z", "from_time", "interval"],
+                    "description": "u, w, k at the points of the grid x times z, written to "
+                                   "records.h5 (Shepard kernel average of the water)",
+                    "properties": {
+                        "x": {"type": "array", "items": NUMBER, "minItems": 1},
+                        "z": {"type": "array", "items": NUMBER, "minItems": 1},
+                        "from_time": {**NUMBER, "description": "[s]"},
+                        "interval": {**POSITIVE, "description": "[s]"},
+                    }},
             },
         },
     },
@@ -220,7 +264,8 @@ NUMERICS_DEFAULTS = {
     "viscous_operator": "laplacian",
     "wall_pressure": "push_only",
     "wall_repulsion": 0.01,
-    "wall_contact": "radial",
+    "wall_contact": "normal",
     "renormalization": True,
     "sort_every": 20,
+    "dt_collapse_fraction": 0.01,
 }

@@ -3,6 +3,7 @@
 Built by ``model.build_components`` for a scene with a sediment material; its hooks run in the
 model's evaluation (``rheology`` holds the compiled sweeps and the equations):
 
+    save_step_start: pore pressure under the local free surface (``pore_pressure``)
     after_geometry: concentration c_i (Eq. 3)
     viscosity:      Eq. 6 blend of the viscosity found (molecular + eddy, set by the
                     turbulence component if any) with Eqs. 4 and 5
@@ -13,6 +14,7 @@ import math
 import numpy as np
 
 from . import rheology
+from .pore_pressure import FixedLevelPorePressure, LocalSurfacePorePressure
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
 
 
@@ -36,10 +38,17 @@ class GranularPhase:
             raise ValueError(f"materials.{prm['name']}.concentration_thresholds must increase")
         waters = [m for m in scene.materials.values() if m.phase == "water"]
         rho_pore = waters[0].density if waters else 0.0
-        level = prm.get("pore_water_level", scene.initial_water_level)
-        effective = prm["yield_pressure"] == "effective" and level is not None and waters
-        self.pore_weight = rho_pore * math.hypot(*scene.gravity) if effective else 0.0
-        self.pore_level = float(level) if effective else 0.0
+        effective = prm["yield_pressure"] == "effective" and bool(waters)
+        pore_weight = rho_pore * math.hypot(*scene.gravity)
+        if not effective:
+            self.pore_model = None
+        elif "pore_water_level" in prm:
+            self.pore_model = FixedLevelPorePressure(float(prm["pore_water_level"]), pore_weight)
+        else:
+            d = scene.domain
+            self.pore_model = LocalSurfacePorePressure(d["x_min"], d["x_max"], scene.dx,
+                                                       pore_weight)
+        self.pore = np.zeros(0)
         self.freeze = bool(prm["freeze_unyielded"])
         self.static_limit = (rheology.submerged_gravity(scene.gravity, self.rho_g, rho_pore)
                              * self.sin_phi)
@@ -49,6 +58,17 @@ class GranularPhase:
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
             self.mc_capped = np.zeros(capacity, dtype=np.int8)
+            self.pore = np.zeros(capacity)
+
+    def save_step_start(self, model, s) -> None:
+        """Pore pressure of this step (after the re-sort; particles are added and removed
+        only at the end of a step)."""
+        self._ensure_capacity(s.capacity)
+        if self.pore_model is not None:
+            self.pore_model.update(s, KIND_FLUID, KIND_WALL, self.pore)
+
+    def initialise(self, model, s) -> None:
+        self.save_step_start(model, s)
 
     def after_geometry(self, model, s) -> None:
         self._ensure_capacity(s.capacity)
@@ -57,8 +77,7 @@ class GranularPhase:
                                      model.h, model.period_x, s.conc)
 
     def viscosity(self, model, s) -> None:
-        rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.z, s.u, s.w, s.p,
-                                    self.pore_weight, self.pore_level,
+        rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w, s.p, self.pore,
                                     s.dudx, s.dudz, s.dwdx, s.dwdz, self.rho_g, self.cohesion,
                                     self.sin_phi, self.cos_phi, self.eta_max, self.c_f,
                                     self.c1, self.c2, self.c3, s.nu, s.strain_rate,

@@ -33,6 +33,10 @@ from .state import KIND_FLUID, KIND_WALL, ParticleState
 from .turbulence import KEpsilonTurbulence
 
 
+DT_MEMORY_STEPS = 1000          # steps over which the running mean of dt adapts
+WALL_PENETRATION_IN_DX = 0.5    # a fluid particle this near a wall particle is inside the wall
+
+
 class UnstableRun(RuntimeError):
     """The state left the physically admissible range (NaN, runaway density, escape)."""
 
@@ -64,7 +68,8 @@ def build_components(scene) -> list:
     turbulence = scene.config.get("turbulence")
     if turbulence:
         # first: its viscosity hook sets nu = nu_ref + nu_t, which the granular blend reads
-        components.append(KEpsilonTurbulence(turbulence, scene.dx))
+        components.append(KEpsilonTurbulence(turbulence, scene.dx,
+                                             scene.initial_water_depth or scene.h))
     if any(m["phase"] == "sediment" for m in scene.config["materials"].values()):
         # after turbulence: the Eq. 6 blend takes the nu it finds as the eddy viscosity
         from .granular import GranularPhase
@@ -123,6 +128,10 @@ class Model:
                                       for c in self.components))
         self.steps_done = 0
         self.last_dt = 0.0       # [s], read by end-of-step hooks (the tailgate's clock)
+        self.running_dt = 0.0    # [s], running mean of dt over about DT_MEMORY_STEPS steps
+        self.dx = scene.dx
+        self.escaped = 0         # particles that left through the open top or an open end
+        self.escaped_mass = 0.0  # [kg/m]
 
     def initialise(self, s: ParticleState) -> None:
         """Set the wall normals (numerics.wall_contact = normal) and component variables
@@ -248,14 +257,49 @@ class Model:
         dt, limit = timestep.stable_time_step(
             self.h, self.sound_speed, self.numerics["courant"],
             *timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID))
+        self._check_time_step(s, dt, limit)
         self._advance(s, 0.5 * dt)
         self.evaluate(s)
         self._advance(s, dt)
         self.last_dt = dt
         for hook in self._hooks("end_of_step"):
             hook(self, s)
+        self.remove_escaped(s)
         self.steps_done += 1
         return dt, limit
+
+    def _check_time_step(self, s: ParticleState, dt: float, limit: str) -> None:
+        """A collapsing step is a failure: raise UnstableRun when dt falls below
+        numerics.dt_collapse_fraction of its running mean, naming the limit and the particle
+        that sets it."""
+        if self.running_dt == 0.0:
+            self.running_dt = dt
+        if dt < self.numerics["dt_collapse_fraction"] * self.running_dt:
+            raise UnstableRun(timestep.collapse_message(s, dt, limit, self.running_dt,
+                                                        KIND_FLUID))
+        self.running_dt += (dt - self.running_dt) / DT_MEMORY_STEPS
+
+    def remove_escaped(self, s: ParticleState) -> None:
+        """Remove fluid particles that left the domain box through its top or an end (a
+        splash over an open top, water leaving past an open end) and count them; one that
+        left through the bottom can only have crossed a wall: UnstableRun."""
+        g = self.grid
+        x, z = s.x[:s.n], s.z[:s.n]
+        if not timestep.any_outside(s.n, x, z, s.kind, KIND_FLUID, g.x_min, g.x_max, g.z_min,
+                                    g.z_max, self.period_x > 0.0):
+            return
+        fluid = s.kind[:s.n] == KIND_FLUID
+        below = fluid & (z < g.z_min)
+        if np.any(below):
+            first = np.flatnonzero(below)[0]
+            raise UnstableRun(f"a fluid particle crossed the bottom of the domain at "
+                              f"x = {x[first]:.4f} m, z = {z[first]:.4f} m (through a wall)")
+        out = fluid & (z > g.z_max)
+        if self.period_x == 0.0:
+            out |= fluid & ((x < g.x_min) | (x > g.x_max))
+        self.escaped += int(out.sum())
+        self.escaped_mass += float(s.mass[:s.n][out].sum())
+        s.remove(out)
 
     def _advance(self, s: ParticleState, fraction_dt: float) -> None:
         integrator.advance_from_step_start(
@@ -266,7 +310,7 @@ class Model:
             hook(self, s, fraction_dt)
 
     def log_fields(self, s: ParticleState) -> dict:
-        fields = {}
+        fields = {"n_escaped": self.escaped, "escaped_mass_kg_per_m": self.escaped_mass}
         for hook in self._hooks("log_fields"):
             fields.update(hook(self, s))
         return fields
@@ -277,7 +321,9 @@ class Model:
         """Raise UnstableRun with a clear message if the state is no longer admissible:
         any non-finite value; density beyond max_density_deviation from its reference in more
         than max(10, isolated_fraction) of the fluid particles, or beyond hard_limit in any;
-        a fluid particle outside the domain box. (A lone splash particle may pass 50 % for a
+        a fluid particle inside a wall (nearer than WALL_PENETRATION_IN_DX dx to a wall
+        particle, where the contact force is (0.9/0.5)^12 = 1e3 times its scale). Particles
+        that leave the domain box are handled each step by ``remove_escaped``. (A lone splash particle may pass 50 % for a
         moment: measured in the dam break at a/dx = 80, one particle reached 56 % when the
         surge hit the far wall and the run went on to T = 6 with no other excursion.)"""
         fluid = s.live("kind") == KIND_FLUID
@@ -294,17 +340,14 @@ class Model:
                     f"{s.live('x')[fluid][worst]:.4f} m, z = {s.live('z')[fluid][worst]:.4f} m; "
                     f"{beyond} particles beyond {max_density_deviation:.0%} (limits: more than "
                     f"max(10, {isolated_fraction:.1%}) of them, or any beyond {hard_limit:.0%})")
-        g = self.grid
-        x, z = s.live("x")[fluid], s.live("z")[fluid]
-        outside = (z < g.z_min) | (z > g.z_max)
-        if self.period_x == 0.0:
-            outside |= (x < g.x_min) | (x > g.x_max)
-        if np.any(outside):
-            first = np.flatnonzero(outside)[0]
-            raise UnstableRun(f"{int(outside.sum())} fluid particles left the domain box "
-                              f"[{g.x_min}, {g.x_max}] x [{g.z_min}, {g.z_max}] m, e.g. at "
-                              f"x = {x[first]:.4f} m, z = {z[first]:.4f} m (through a wall, "
-                              f"or a splash over an open top: enlarge the domain)")
+        ids = np.flatnonzero(fluid).astype(np.uint32)
+        nearest, where = walls.nearest_wall_distance(ids, s.x, s.z, self.neighbours, self.count,
+                                                     self.moving_count, self.period_x)
+        if nearest < WALL_PENETRATION_IN_DX * self.dx:
+            raise UnstableRun(f"a fluid particle is inside a wall at x = {s.x[where]:.4f} m, "
+                              f"z = {s.z[where]:.4f} m ({nearest / self.dx:.2f} dx from a wall "
+                              f"particle; the wall contact force acts from "
+                              f"{forces.CONTACT_RADIUS_IN_DX} dx)")
 
 
 def state_from_columns(columns: dict, capacity: int | None = None) -> ParticleState:

@@ -11,6 +11,11 @@ a column cross x_in one row at a time. With straight columns the mass entering i
 moves in whole columns (1.46 % of the target at dx = 0.01 m and U_c = 0.686 m/s, which broke
 the 1 % target of issue 4 in a 30 s run); sheared, it moves by single particles (0.3 %).
 
+Backflow: a fluid particle that flows back upstream over x_in (near the surface in the first
+seconds of the T21 scene, where critical inflow meets slower tailwater) leaves the domain
+through the inlet: it is removed and counted (``n_backflow``, ``backflow_mass_kg_per_m``), and
+the buffer keeps its imposed state.
+
 Outflow: fluid particles that pass x_out enter a buffer at least 2h wide, where they move at
 the mean horizontal velocity of the fluid in the strip of the same width just upstream (zero
 gradient; vertical velocity zero), keep their k and eps, and take the hydrostatic pressure of
@@ -73,6 +78,8 @@ class InflowBuffer:
         self.k, self.eps = inflow_turbulence(self.velocity, intensity, 0.07 * self.depth)
         self.entered = 0
         self.entered_mass = 0.0
+        self.backflow = 0            # fluid particles that flowed back upstream over x_in
+        self.backflow_mass = 0.0
         self.created_mass = 0.0      # mass of the columns created after the start
         self.mass_flow_target = self.rho_ref * self.velocity * self.depth   # [kg/m/s]
 
@@ -110,6 +117,14 @@ class InflowBuffer:
 
     def end_of_step(self, model, s):
         kind = s.live("kind")
+        # water that flows back upstream over x_in leaves the domain through the inlet and
+        # is removed (counted: backflow_mass_kg_per_m); the buffer keeps its imposed state
+        back = (kind == KIND_FLUID) & (s.live("x") < self.x_in)
+        if np.any(back):
+            self.backflow += int(back.sum())
+            self.backflow_mass += float(s.live("mass")[back].sum())
+            s.remove(back)
+            kind = s.live("kind")
         inflow = kind == KIND_INFLOW
         entering = inflow & (s.live("x") >= self.x_in)
         if np.any(entering):
@@ -134,6 +149,7 @@ class InflowBuffer:
 
     def log_fields(self, model, s):
         return {"n_entered": self.entered, "entered_mass_kg_per_m": self.entered_mass,
+                "n_backflow": self.backflow, "backflow_mass_kg_per_m": self.backflow_mass,
                 "created_mass_kg_per_m": self.created_mass,
                 "inflow_target_kg_per_m_s": self.mass_flow_target}
 

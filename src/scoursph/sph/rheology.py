@@ -98,13 +98,13 @@ def concentration_sweep(n, x, z, volume, phase, kind, granular_phase, wall_kind,
 
 
 @njit(parallel=True, cache=True)
-def granular_viscosity(n, kind, moving_kind, conc, z, u, w, p, pore_weight, pore_level,
+def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
                        dudx, dudz, dwdx, dwdz, rho_g, cohesion, sin_phi, cos_phi, eta_max, c_f, c1, c2, c3,
                        nu, strain_rate, mc_unclamped_above_cap):
     """Eq. 6 viscosity of every moving particle 0..n-1, in place of the eddy viscosity nu.
 
-    The pore pressure pore_weight max(pore_level - z, 0) [Pa] is subtracted from p in Eq. 4
-    (pore_weight = rho_w |g| [Pa/m] for the effective pressure, 0 for the total). Writes nu
+    The pore pressure pore[i] [Pa] (``pore_pressure``; zeros for the total pressure) is
+    subtracted from p in Eq. 4. Writes nu
     [m^2/s], ||s|| [1/s] and whether the uncapped Eq. 4 exceeds eta_max (1) or not (0).
     """
     for i in prange(n):
@@ -112,8 +112,7 @@ def granular_viscosity(n, kind, moving_kind, conc, z, u, w, p, pore_weight, pore
             continue
         s = strain_rate_norm(dudx[i], dudz[i], dwdx[i], dwdz[i])
         strain_rate[i] = s
-        pore = pore_weight * max(pore_level - z[i], 0.0)
-        tau_y = yield_stress(p[i] - pore, cohesion, sin_phi, cos_phi)
+        tau_y = yield_stress(p[i] - pore[i], cohesion, sin_phi, cos_phi)
         mc_unclamped_above_cap[i] = 1 if rho_g * s * eta_max <= tau_y else 0
         eta_mc = mohr_coulomb_viscosity(tau_y, rho_g, s, eta_max)
         eta_s = suspension_viscosity(u[i] * u[i] + w[i] * w[i], s, c_f, eta_max)

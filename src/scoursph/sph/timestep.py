@@ -6,6 +6,7 @@
 """
 import math
 
+import numpy as np
 from numba import njit, prange
 
 COURANT_VISCOUS = 0.125
@@ -36,3 +37,30 @@ def stable_time_step(h, sound_speed, courant, max_speed, max_acceleration, max_v
     )
     k = min(range(3), key=limits.__getitem__)
     return limits[k], LIMIT_NAMES[k]
+
+
+def collapse_message(s, dt, limit, running_dt, moving_kind) -> str:
+    """One line naming the limit that collapsed dt and the particle that sets it."""
+    n = s.n
+    moving = np.flatnonzero(s.kind[:n] == moving_kind)
+    measure = {"acoustic": s.u[:n] ** 2 + s.w[:n] ** 2, "viscous": s.nu[:n],
+               "force": s.ax[:n] ** 2 + s.az[:n] ** 2}[limit][moving]
+    i = moving[int(np.argmax(measure))]
+    speed = math.hypot(s.u[i], s.w[i])
+    return (f"time step collapsed: dt = {dt:.3g} s ({limit} limit), {dt / running_dt:.2g} of "
+            f"its running mean {running_dt:.3g} s; set by the particle at x = {s.x[i]:.4f} m, "
+            f"z = {s.z[i]:.4f} m (nu = {s.nu[i]:.3g} m^2/s, |v| = {speed:.3g} m/s, "
+            f"|a| = {math.hypot(s.ax[i], s.az[i]):.3g} m/s^2)")
+
+
+@njit(cache=True)
+def any_outside(n, x, z, kind, moving_kind, x_min, x_max, z_min, z_max, periodic_x):
+    """True if a moving particle lies outside the box (x ignored when periodic in x)."""
+    for i in range(n):
+        if kind[i] != moving_kind:
+            continue
+        if z[i] < z_min or z[i] > z_max:
+            return True
+        if not periodic_x and (x[i] < x_min or x[i] > x_max):
+            return True
+    return False

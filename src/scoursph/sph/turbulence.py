@@ -11,7 +11,17 @@ which is Eq. 2's form with (k_i - k_j) (the printed "k_i + k_j" would not diffus
 m_j (eta_i + eta_j) / (rho_i + rho_j) doubled, so that it equals nu_t laplacian(k) for constant
 nu_t (Eq. 2 as printed gives half of it).
 
-Floors: k >= K_MIN, eps >= EPS_MIN (both keep nu_t finite and the source terms bounded).
+Floors: k >= K_MIN, eps >= EPS_MIN (both keep the source terms bounded), and a bound on the
+turbulent length scale, l = c_mu^(3/4) k^(3/2) / eps <= l_max, held in the state as
+    eps >= c_mu^(3/4) k^(3/2) / l_max,   so that   nu_t = c_mu^(1/4) sqrt(k) l <= c_mu^(1/4) sqrt(k) l_max.
+l is the mixing length of the log layer (kappa y there); eddies cannot be larger than the flow
+that holds them, so l_max = kappa H with H the water depth (the log-layer length at the free
+surface; ``max_mixing_length``, by default kappa times the depth of the initial water). Without
+it eps can sit at its floor where k is not small: measured on a T21-like scene, water flowing
+back over the inlet reached eps = 1e-10 with k = 7e-4 m^2/s^2, nu_t = 422 m^2/s, and the
+viscous time step fell to 7e-9 s; a classic jump at Fr1 > 3.5 went from nu_t = 0.006 to
+1.3e5 m^2/s in 100 steps. With l_max = kappa H, nu_t <= 0.55 sqrt(k) 0.41 H, e.g. 2.5e-3 m^2/s
+for k = 0.01 m^2/s^2 and H = 0.1 m.
 
 Wall treatment (an equilibrium wall function, not a resolved viscous sublayer, which a 2 mm
 particle cannot resolve): walls carry no k or eps flux (wall neighbours are left out of the
@@ -110,13 +120,16 @@ def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, neighbours,
 
 @njit(parallel=True, cache=True)
 def advance_turbulence(n, fraction_dt, kind, moving_kind, k, eps, k_old, eps_old, dk, deps,
-                       wall_y, c_mu):
-    """k = k^n + fraction_dt Dk/Dt (and eps), floored at K_MIN, EPS_MIN; next to a wall
-    (wall_y < 1e300) eps is at least the log-layer value c_mu^(3/4) k^(3/2) / (kappa y)."""
+                       wall_y, c_mu, max_length):
+    """k = k^n + fraction_dt Dk/Dt (and eps), floored at K_MIN, EPS_MIN and at the length
+    bound eps >= c_mu^(3/4) k^(3/2) / max_length [m]; next to a wall (wall_y < 1e300) eps is
+    at least the log-layer value c_mu^(3/4) k^(3/2) / (kappa y)."""
+    c_mu34 = c_mu ** 0.75
     for i in prange(n):
         if kind[i] == moving_kind:
             k[i] = max(k_old[i] + fraction_dt * dk[i], K_MIN)
-            eps[i] = max(eps_old[i] + fraction_dt * deps[i], EPS_MIN)
+            eps[i] = max(eps_old[i] + fraction_dt * deps[i], EPS_MIN,
+                         c_mu34 * k[i] ** 1.5 / max_length)
             if wall_y[i] < 1.0e299:
                 eps[i] = max(eps[i], c_mu ** 0.75 * k[i] ** 1.5 / (KARMAN * wall_y[i]))
 
@@ -128,9 +141,11 @@ class KEpsilonTurbulence:
     # the hooks that sweep neighbour pairs, and which part of each row they visit
     pair_sweeps = {"after_forces": "all"}
 
-    def __init__(self, options: dict, dx: float):
+    def __init__(self, options: dict, dx: float, water_depth: float):
         self.c = {**DEFAULTS, **options}
         self.dx = dx
+        # the length bound (module docstring): kappa H unless the scene gives l_max [m]
+        self.max_length = float(options.get("max_mixing_length", KARMAN * water_depth))
         if "initial_k" in options:
             self.initial_k, self.initial_eps = float(options["initial_k"]), float(options["initial_eps"])
         else:
@@ -165,7 +180,7 @@ class KEpsilonTurbulence:
 
     def advance(self, model, s, fraction_dt):
         advance_turbulence(s.n, fraction_dt, s.kind, 0, s.k, s.eps, s.k_old, s.eps_old,
-                           s.dk, s.deps, s.wall_y, self.c["c_mu"])
+                           s.dk, s.deps, s.wall_y, self.c["c_mu"], self.max_length)
 
     def log_fields(self, model, s):
         fluid = s.live("kind") == 0

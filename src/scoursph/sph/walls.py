@@ -22,7 +22,7 @@ from numba import njit, prange
 
 from .eos import density_from_pressure
 from .kernel import wendland_c2
-from .neighbours import minimum_image
+from .neighbours import minimum_image, pair_offset
 
 WALL_BLOCK = 32                 # wall particles swept side by side, one per vector lane
 SORT_WINDOW = 4 * WALL_BLOCK    # active walls regrouped by neighbour count within this window
@@ -248,3 +248,20 @@ def quiet_walls(quiet, p, rho, rho_ref, u_grad, w_grad, u_mirror, w_mirror) -> N
     rho[quiet] = rho_ref[quiet]
     for ghost in (u_grad, w_grad, u_mirror, w_mirror):
         ghost[quiet] = 0.0
+
+
+@njit(cache=True)
+def nearest_wall_distance(ids, x, z, neighbours, count, moving_count, period_x):
+    """Smallest distance [m] from a particle of ``ids`` to a wall neighbour (listed after the
+    moving ones in each row), and that particle's index (-1 if none has a wall neighbour)."""
+    nearest = 1.0e300
+    where = -1
+    for m in range(ids.shape[0]):
+        i = ids[m]
+        for k in range(moving_count[i], count[i]):
+            dx, dz = pair_offset(x, z, i, neighbours[i, k], period_x)
+            r = (dx * dx + dz * dz) ** 0.5
+            if r < nearest:
+                nearest = r
+                where = i
+    return nearest, where

@@ -1,0 +1,65 @@
+name: t21_scour
+description: >
+  Experiment T21 (Ben Meftah & Mossa 2006; De Padova et al. 2022, Sect. 3, Table 1, Fig. 2):
+  local scour of a mobile sand bed downstream of a bed sill. The sill is a rigid block at the
+  upstream end with its crest at the original bed level z = 0 and a vertical downstream face
+  at x = 0; critical inflow over the crest, h1 = h_c = 0.048 m at U_c = 0.686 m/s
+  (q = 0.0329 m^2/s); downstream a flat saturated sand bed with its surface at z = 0 from
+  x = 0 to 1.2 m (the paper's 1.2 m domain), 0.2 m deep on a rigid bottom (at least 2 z_s =
+  0.17 m, so the hole never reaches it); the water leaves over a rigid end sill whose crest is
+  the original bed level, as in a flume, so the sand cannot drain out; the outlet holds
+  h2 = 0.056 m above the original bed (paper Sect. 3.1). Values the paper does not give are
+  marked "chosen" with their reason. No constant is tuned towards the measured scour.
+domain: {x_min: -0.15, x_max: 1.35, z_min: -0.26, z_max: 0.34}   # 1.2 m x 0.6 m plus buffers and walls
+gravity: [0.0, -9.81]
+resolution: {dx: 0.01, h_over_dx: 1.5}     # the paper: dx = 2 mm, h/dx = 1.5 (config/paper.yaml)
+# chosen: the fastest water is the jet falling from the crest into the hole,
+# sqrt(U_c^2 + 2 g (z_s + h2)) = 1.8 m/s; 2 m/s at Mach 0.1 gives c = 20 m/s, so that the
+# density varies by under 1 % (as the rigid-bed sill scene)
+sound_speed: {velocity_scale: 2.0, mach: 0.1}
+materials:
+  water: {phase: water, density: 1000.0, viscosity: 1.0e-6}
+  # the paper's sand (Sect. 3.1): d50 = 1.8 mm, grains 2650 kg/m^3, chi = 10 Pa, phi = 41 deg,
+  # eta_max = 0.01 m^2/s, c_f = 0.01, c1/c2/c3 = 0.3/0.6/0.99. Chosen: porosity n = 0.4 (a
+  # loose uniform sand; not given), so the saturated bulk density is
+  # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the effective pressure,
+  # the pore water hydrostatic under the local free surface (sph/pore_pressure.py)
+  sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
+         eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99]}
+fluid:
+  # chosen initial water state (not given): the discharge q everywhere, so that inflow and
+  # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
+  # q / h2 = 0.588 m/s (water at rest over the bed sent a surge back over the inlet)
+  - {material: water, rectangle: [-0.05, 0.0, 0.0, 0.048], velocity: [0.686, 0.0]}
+  - {material: water, rectangle: [0.0, 0.0, 1.2, 0.056], velocity: [0.588, 0.0]}
+  - {material: sand, rectangle: [0.0, -0.2, 1.2, 0.0]}
+walls:
+  # chosen: the sill crest is 0.1 m long upstream of its face (the buffer lies on it); the
+  # end sill crest, 0.15 m long, carries the outflow buffer
+  - {polyline: [[-0.15, 0.0], [0.0, 0.0], [0.0, -0.2], [1.2, -0.2], [1.2, 0.0], [1.35, 0.0]]}
+inflow:
+  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686}
+outflow:
+  # chosen: the outflow buffer over the end sill; sediment carried over it leaves and is
+  # counted (removed_sediment_mass_kg_per_m in log.jsonl)
+  - {x: 1.2, bed: 0.0, depth: 0.056}
+turbulence:
+  model: k_epsilon
+  velocity_scale: 0.686          # U_c
+  length_scale: 0.00336          # 0.07 h_c, the inflow mixing length
+  initial_intensity: 0.01        # the paper: 1 % at the inlet
+  max_mixing_length: 0.0574      # kappa h_s: the log-layer length at the surface over the hole
+numerics: {wall_slip: no_slip}
+output:
+  end_time: 180.0
+  interval: 1.0
+  log_every: 200
+  snapshot_windows:              # Figs. 7-10 at t = 2 s and t = 165 s
+    - {from: 1.5, to: 2.5, interval: 0.05}
+    - {from: 164.5, to: 165.5, interval: 0.05}
+  bed: {interval: 0.5, x_range: [0.0, 1.2], z_range: [-0.2, 0.1], z_ref: 0.0, x_origin: 0.0}
+  probes:                        # Figs. 5-6: u, w, k in the hole at 50 Hz over 150-180 s
+    x: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6]
+    z: [-0.1, -0.08, -0.06, -0.04, -0.02, 0.0, 0.02, 0.04, 0.06, 0.08, 0.1]
+    from_time: 150.0
+    interval: 0.02

@@ -1,0 +1,109 @@
+"""Hydrostatic pore pressure from the local free surface (the effective pressure of Eq. 4).
+
+The Mohr-Coulomb yield stress of the bed (paper Eq. 4) is carried by the grain skeleton, so
+the pressure in it is the effective pressure p' = p - p_pore, with the pore water hydrostatic
+below the free surface *above the particle*:
+
+    p_pore(x, z) = rho_w |g| max(eta(x) - z, 0)      [Pa]
+
+eta(x) [m] is the free surface: in columns one particle spacing wide across the domain, the
+highest material particle (water or sediment, buffers included, walls not) plus half a
+particle spacing (a particle centre lies dx/2 below the surface it bounds). A column
+without particles takes the surface of its neighbours by linear interpolation, and a
+3-column running median removes single splash particles flying above the surface. Over a
+scour hole the surface runs from h_c = 0.048 m over the crest to 0.14 m above the deepest
+bed point; a fixed still-water level would put an error of order rho_w g 0.05 m = 500 Pa
+into an effective stress of about 900 Pa at 0.1 m depth (issue 14).
+
+Under a bed at rest with total pressure p = rho_w g (eta - z_b) + rho_sat g (z_b - z), this
+gives p' = (rho_sat - rho_w) g (z_b - z), the submerged weight of the bed above the particle.
+"""
+import numpy as np
+from numba import njit
+
+NO_SURFACE = -1.0e300
+
+
+@njit(cache=True)
+def column_tops(n, x, z, kind, wall_kind, x0, bin_width, tops):
+    """tops[b] = highest z [m] of the non-wall particles with x in bin b (NO_SURFACE if none).
+    Serial: one pass over the particles with a max into a small array."""
+    nb = tops.shape[0]
+    for b in range(nb):
+        tops[b] = NO_SURFACE
+    for i in range(n):
+        if kind[i] == wall_kind:
+            continue
+        b = int((x[i] - x0) / bin_width)
+        if 0 <= b < nb and z[i] > tops[b]:
+            tops[b] = z[i]
+
+
+def surface_from_tops(tops: np.ndarray, half_spacing: float) -> np.ndarray:
+    """Free surface per column [m] from the column tops: empty columns interpolated from their
+    neighbours, a 3-column running median, plus half a particle spacing. All NaN if empty."""
+    filled = tops > NO_SURFACE / 2
+    if not np.any(filled):
+        return np.full(tops.shape, np.nan)
+    index = np.arange(tops.size)
+    surface = np.interp(index, index[filled], tops[filled])
+    if surface.size >= 3:
+        padded = np.concatenate([surface[:1], surface, surface[-1:]])
+        surface = np.median(np.stack([padded[:-2], padded[1:-1], padded[2:]]), axis=0)
+    return surface + half_spacing
+
+
+@njit(cache=True)
+def pore_pressure_below(n, x, z, kind, moving_kind, surface, x0, bin_width, pore_weight,
+                        pore):
+    """pore[i] = pore_weight max(eta(x_i) - z_i, 0) [Pa] for moving particles, eta linearly
+    interpolated between column centres (pore_weight = rho_w |g| [Pa/m])."""
+    nb = surface.shape[0]
+    for i in range(n):
+        if kind[i] != moving_kind:
+            pore[i] = 0.0
+            continue
+        s = (x[i] - x0) / bin_width - 0.5
+        b = int(np.floor(s))
+        if b < 0:
+            eta = surface[0]
+        elif b >= nb - 1:
+            eta = surface[nb - 1]
+        else:
+            f = s - b
+            eta = (1.0 - f) * surface[b] + f * surface[b + 1]
+        pore[i] = pore_weight * max(eta - z[i], 0.0)
+
+
+class LocalSurfacePorePressure:
+    """Pore pressure under the free surface found from the particles, every step."""
+
+    def __init__(self, x_min: float, x_max: float, dx: float, pore_weight: float):
+        self.x0 = x_min
+        self.bin_width = dx
+        self.half_spacing = 0.5 * dx
+        self.tops = np.empty(max(1, int(np.ceil((x_max - x_min) / self.bin_width))))
+        self.pore_weight = pore_weight
+        self.surface = np.full(self.tops.size, np.nan)
+
+    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
+        column_tops(s.n, s.x, s.z, s.kind, wall_kind, self.x0, self.bin_width, self.tops)
+        self.surface = surface_from_tops(self.tops, self.half_spacing)
+        if np.isnan(self.surface[0]):
+            pore[:s.n] = 0.0
+            return
+        pore_pressure_below(s.n, s.x, s.z, s.kind, moving_kind, self.surface, self.x0,
+                            self.bin_width, self.pore_weight, pore)
+
+
+class FixedLevelPorePressure:
+    """Pore pressure below a fixed still-water level (``pore_water_level``)."""
+
+    def __init__(self, level: float, pore_weight: float):
+        self.level = level
+        self.pore_weight = pore_weight
+
+    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
+        n = s.n
+        pore[:n] = self.pore_weight * np.maximum(self.level - s.z[:n], 0.0)
+        pore[:n][s.kind[:n] != moving_kind] = 0.0
