@@ -1,4 +1,5 @@
-# scoursph pipeline: `snakemake --cores all` rebuilds every output of the default profile.
+# scoursph pipeline: `snakemake --cores all` rebuilds every output of the default profile;
+# `--configfile config/test.yaml` is the quick look, `config/paper.yaml` the paper's resolution.
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -10,12 +11,20 @@ configfile: "config/config.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+wildcard_constraints:
+    simulation="[^/]+",
+    variant="[^/]+",
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
+include: "workflow/rules/diagnostics.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/tables.smk"
 
 
 rule all:
     input:
         "results/figures/dam_break_validation.png",
         "results/figures/sill_flow_field.png",
+        all_paper_outputs(),

@@ -1,4 +1,25 @@
 # Helpers only.
+import json
+import math
+import shlex
+from pathlib import Path
+
+import yaml
+
+# Every paper step is `python -m scoursph.steps.<rule>` with its files as --in/--out NAME=PATH
+# and its slice of config as one JSON --params (see src/scoursph/steps/common.py).
+STEP_SHELL = "NUMBA_NUM_THREADS={threads} python -m scoursph.steps.{rule} {params.io} --params {params.cfg:q} > {log} 2>&1"
+GRAVITY = 9.81  # m/s^2
+PAPER_FIGURES = {
+    "fig02_setup": 2, "fig03_snapshots": 3, "fig04_velocity_hole": 4,
+    "fig05_turbulence_intensity": 5, "fig06_tke": 6, "fig07_vorticity_streamlines": 7,
+    "fig08_okubo_weiss_early": 8, "fig09_okubo_weiss_equilibrium": 9,
+    "fig10_convective_acceleration": 10, "fig11_regime_diagram": 11,
+    "fig12_scour_profiles": 12, "fig13_scour_evolution": 13, "sensitivity_scour": None,
+}
+T21 = config["t21"]
+T21_SIM = T21["simulation"]
+SWEEP = "regime_sweep"
 
 
 def sim_dir(simulation, variant):
@@ -18,3 +39,92 @@ def figure_particles(figure):
     """particles.h5 of the simulation variant that a figure reads."""
     fig = config["figures"][figure]
     return f"{sim_dir(fig['simulation'], fig['variant'])}/particles.h5"
+
+
+def sweep_overrides(sweep, point):
+    """--set overrides of the rigid-bed sill scene for one (Fr1, h2/h1) point of the sweep.
+
+    The inflow over the crest gets depth h1 and U1 = Fr1 sqrt(g h1); the outlet holds
+    h2 = (h2/h1) h1 above the lowered bed; the initial water takes the same depths and the
+    discharge q = U1 h1. The sound speed scales with the fastest expected flow, the jet after a
+    lossless fall from the crest: sqrt(2 g (U1^2 / 2g + h1 + drop)), with a 20 % margin.
+    """
+    froude, ratio = sweep["points"][point]
+    scene = yaml.safe_load(open(sweep["scene"]))
+    crest_end = scene["fluid"][0]["rectangle"][2]
+    outlet = scene["fluid"][1]["rectangle"][2]
+    h1, drop = sweep["h1_m"], sweep["drop_m"]
+    u1 = froude * math.sqrt(GRAVITY * h1)
+    h2 = ratio * h1
+    jet = 1.2 * math.sqrt(2.0 * GRAVITY * (u1**2 / (2.0 * GRAVITY) + h1 + drop))
+    return [*sweep["common"],
+            f"inflow.0.depth={h1:.6g}", f"inflow.0.velocity={u1:.6g}",
+            f"fluid.0.rectangle=[0.0,0.0,{crest_end:.6g},{h1:.6g}]",
+            f"fluid.0.velocity=[{u1:.6g},0.0]",
+            f"fluid.1.rectangle=[{crest_end:.6g},{-drop:.6g},{outlet:.6g},{h2 - drop:.6g}]",
+            f"fluid.1.velocity=[{u1 * h1 / h2:.6g},0.0]",
+            f"outflow.0.depth={h2:.6g}", f"turbulence.velocity_scale={u1:.6g}",
+            f"sound_speed.velocity_scale={jet:.3g}"]
+
+
+# The sweep's points are variants of one more simulation, so that run_sph runs them as any other.
+config["simulations"][SWEEP] = {
+    "scene": config["regime_sweep"]["scene"],
+    "variants": {p: sweep_overrides(config["regime_sweep"], p)
+                 for p in config["regime_sweep"]["points"]}}
+
+
+def cli_args(flag, files):
+    return " ".join(f"{flag} {shlex.quote(f'{name}={path}')}" for name, path in files.items()
+                    if name != "step")
+
+
+def step_io(wildcards, input, output):
+    """--in NAME=PATH ... --out NAME=PATH ... for a step module (the step's own file left out)."""
+    named_in = {name: " ".join(value) if isinstance(value, list) else value
+                for name, value in input.items()}
+    return cli_args("--in", named_in) + " " + cli_args("--out", dict(output.items()))
+
+
+def params_json(*slices, **extra):
+    """The config slice a rule sees, as JSON: the profile, then the named slices merged."""
+    merged = {"profile": config["profile"], "profile_label": config["profile_label"]}
+    for part in slices:
+        merged.update(part)
+    merged.update(extra)
+    return json.dumps(merged, sort_keys=True)
+
+
+def figure_params(name, extra=None):
+    """Shared style, the figure's own style and the data slice ``extra`` it draws."""
+    return params_json(config["figures"]["style"], extra or {}, config["figures"].get(name, {}),
+                       figure=name)
+
+
+def measured(filename, key):
+    """{key: path} of a laboratory data file in measurements_dir if a user supplied it."""
+    path = Path(config["measurements_dir"]) / filename
+    return {key: str(path)} if path.is_file() else {}
+
+
+def diag(simulation, variant, name):
+    return f"results/diagnostics/{simulation}/{variant}/{name}"
+
+
+def t21_diag(name, variant=None):
+    return diag(T21_SIM, variant or T21["main"], name)
+
+
+def grids(simulation, variant):
+    return f"results/grids/{simulation}/{variant}.nc"
+
+
+def figure_outputs(name):
+    caption = f"../report/{name}.rst"
+    return {"png": report(f"results/figures/{name}.png", caption=caption, category="paper"),
+            "pdf": f"results/figures/{name}.pdf"}
+
+
+def all_paper_outputs():
+    return ([f"results/figures/{name}.{ext}" for name in PAPER_FIGURES for ext in ("png", "pdf")]
+            + ["results/tables/table2_willmott.csv", "results/tables/table2_willmott.md"])

@@ -48,3 +48,61 @@ rule plot_sill_flow_field:
     shell:
         "python -m scoursph.steps.plot_flow_field $(dirname {input.particles}) {output.png} "
         "--from-time {params.fig[from_time_s]} --config {params.profile} > {log} 2>&1"
+
+
+MAIN = T21["main"]
+T21_FIGURE_INPUTS = {
+    "fig02_setup": {"scene": config["simulations"][T21_SIM]["scene"]},
+    "fig03_snapshots": {"particles": f"{sim_dir(T21_SIM, MAIN)}/particles.h5"},
+    "fig04_velocity_hole": {"flow": t21_diag("flow.nc"), "bed": t21_diag("bed.nc"),
+                            **measured("bed_profile.csv", "measured_bed")},
+    "fig05_turbulence_intensity": {"turbulence": t21_diag("turbulence.nc")},
+    "fig06_tke": {"turbulence": t21_diag("turbulence.nc")},
+    "fig07_vorticity_streamlines": {"flow": t21_diag("flow.nc")},
+    "fig08_okubo_weiss_early": {"flow": t21_diag("flow.nc")},
+    "fig09_okubo_weiss_equilibrium": {"flow": t21_diag("flow.nc")},
+    "fig10_convective_acceleration": {"flow": t21_diag("flow.nc")},
+    "fig11_regime_diagram": {"points": "results/diagnostics/regime_sweep/regime.csv",
+                             "boundary": "results/diagnostics/regime_sweep/boundary.json",
+                             "path": t21_diag("jumps.csv")},
+    "fig12_scour_profiles": {"bed": t21_diag("bed.nc")},
+    "fig13_scour_evolution": {"scour": t21_diag("scour.csv"), "jumps": t21_diag("jumps.csv")},
+    "sensitivity_scour": {"scour": [t21_diag("scour.csv", v) for v in T21["sensitivity"]],
+                          "bed": [t21_diag("bed.nc", v) for v in T21["sensitivity"]]},
+}
+T21_FIGURE_DATA = {  # the slice of the t21 config each figure draws
+    "fig02_setup": {"overrides": config["simulations"][T21_SIM]["variants"][MAIN]},
+    "fig03_snapshots": {"snapshot_times_s": T21["snapshot_times_s"]},
+    "fig04_velocity_hole": {"window": T21["hole"]},
+    "fig07_vorticity_streamlines": {"window": T21["hole"]},
+    "fig08_okubo_weiss_early": {"window": T21["hole"]},
+    "fig09_okubo_weiss_equilibrium": {"window": T21["hole"]},
+    "fig10_convective_acceleration": {"window": T21["hole"]},
+    "fig12_scour_profiles": {"profile_times_s": T21["profile_times_s"]},
+    "fig13_scour_evolution": {"z_s_m": T21["z_s_m"]},
+    "sensitivity_scour": {"variants": T21["sensitivity"], "z_s_m": T21["z_s_m"]},
+}
+
+for _name in PAPER_FIGURES:
+
+    rule:
+        name:
+            f"plot_{_name}"
+        input:
+            **T21_FIGURE_INPUTS[_name],
+            step=step_module(f"plot_{_name}"),
+        output:
+            **figure_outputs(_name),
+        params:
+            io=step_io,
+            cfg=figure_params(_name, T21_FIGURE_DATA.get(_name)),
+        log:
+            f"logs/plot_{_name}.log",
+        benchmark:
+            f"logs/plot_{_name}.benchmark.tsv"
+        threads: 1
+        resources:
+            runtime=10,
+            mem_mb=2000,
+        shell:
+            STEP_SHELL

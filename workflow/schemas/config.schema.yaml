@@ -2,10 +2,27 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: scoursph pipeline configuration (config/*.yaml)
 type: object
 additionalProperties: false
-required: [profile, reference_dir, simulations, figures]
+required: [profile, profile_label, reference_dir, measurements_dir, simulations, t21, grid,
+           regime_sweep, figures]
+$defs:
+  overrides:
+    type: array
+    items: {type: string, pattern: "^[A-Za-z0-9_.]+=.+$"}
+  jump_stations:
+    type: object
+    additionalProperties: false
+    required: [x_range, x1, z_bottom1, x2]
+    properties:
+      x_range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      x1: {type: number, description: "station of h1 and U1 (on the crest) [m]"}
+      z_bottom1: {type: number, description: "channel bottom at x1 [m]"}
+      x2: {type: number, description: "station of h2 [m] (T21: used while there is no hole)"}
+      z_bottom2: {type: number, description: "bottom at x2 [m]; absent: the bed profile"}
 properties:
   profile: {type: string}
+  profile_label: {type: string, description: "drawn on every figure"}
   reference_dir: {type: string}
+  measurements_dir: {type: string, description: "laboratory data a user supplies (README there)"}
   simulations:
     type: object
     additionalProperties:
@@ -16,11 +33,69 @@ properties:
         scene: {type: string}
         variants:
           type: object
-          additionalProperties:
-            type: array
-            items: {type: string, pattern: "^[A-Za-z0-9_.]+=.+$"}
+          additionalProperties: {$ref: "#/$defs/overrides"}
+  t21:
+    type: object
+    additionalProperties: false
+    required: [simulation, main, table2, sensitivity, early_time_s, equilibrium_time_s,
+               mean_window_s, snapshot_times_s, profile_times_s, hole, u_c_m_s, z_s_m, h_s_m,
+               jump]
+    properties:
+      simulation: {type: string}
+      main: {type: string}
+      table2:
+        type: object
+        additionalProperties: false
+        required: [model, reference]
+        properties: {model: {type: string}, reference: {type: string}}
+      sensitivity: {type: array, items: {type: string}, minItems: 1}
+      early_time_s: {type: number, minimum: 0}
+      equilibrium_time_s: {type: number, minimum: 0}
+      mean_window_s: {type: number, exclusiveMinimum: 0}
+      snapshot_times_s: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+      profile_times_s: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+      hole:
+        type: object
+        additionalProperties: false
+        required: [x_min, x_max, z_min, z_max]
+        properties:
+          x_min: {type: number}
+          x_max: {type: number}
+          z_min: {type: number}
+          z_max: {type: number}
+      u_c_m_s: {type: number, exclusiveMinimum: 0}
+      z_s_m: {type: number, exclusiveMinimum: 0}
+      h_s_m: {type: number, exclusiveMinimum: 0}
+      jump: {$ref: "#/$defs/jump_stations"}
+  grid:
+    type: object
+    additionalProperties: false
+    required: [spacing_over_dx, method]
+    properties:
+      spacing_over_dx: {type: number, exclusiveMinimum: 0}
+      method: {enum: [shepard, mls]}
+  regime_sweep:
+    type: object
+    additionalProperties: false
+    required: [scene, h1_m, drop_m, common, settle_time_s, jump, points]
+    properties:
+      scene: {type: string}
+      h1_m: {type: number, exclusiveMinimum: 0}
+      drop_m: {type: number, exclusiveMinimum: 0}
+      common: {$ref: "#/$defs/overrides"}
+      settle_time_s: {type: number, minimum: 0}
+      jump: {$ref: "#/$defs/jump_stations"}
+      points:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: array
+          items: {type: number, exclusiveMinimum: 0}
+          minItems: 2
+          maxItems: 2
   figures:
     type: object
+    required: [dam_break_validation, sill_flow_field, style]
     properties:
       dam_break_validation:
         type: object
@@ -39,3 +114,10 @@ properties:
           simulation: {type: string}
           variant: {type: string}
           from_time_s: {type: number, minimum: 0}
+      style:
+        type: object
+        required: [dpi, width_in]
+        properties:
+          dpi: {type: number, exclusiveMinimum: 0}
+          width_in: {type: number, exclusiveMinimum: 0}
+    additionalProperties: {type: object}

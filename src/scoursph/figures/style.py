@@ -1,4 +1,6 @@
 """Shared figure style and the provenance footer every figure carries."""
+import json
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -15,3 +17,41 @@ def add_provenance(fig, scene: str, config: str, note: str = "") -> None:
     if note:
         text += f" | {note}"
     fig.text(0.01, 0.005, text, fontsize=6.5, color="0.35", ha="left", va="bottom")
+
+
+def scene_names(prov: dict) -> str:
+    """The 'name:' of each scene in a provenance record, comma separated."""
+    names = [line.split(":", 1)[1].strip() for part in prov.get("scene", "").split("\n---\n")
+             for line in part.splitlines() if line.startswith("name:")]
+    return ", ".join(dict.fromkeys(names)) or "unknown scene"
+
+
+def figure(params: dict, rows: int = 1, cols: int = 1, height_in: float = 3.2, **kwargs):
+    """A figure of the configured width (style 'width_in' [in]) and ``height_in`` per row."""
+    return plt.subplots(rows, cols, figsize=(params.get("width_in", 7.0), height_in * rows),
+                        squeeze=False, **kwargs)
+
+
+def save_figure(fig, outputs: dict, prov: dict, params: dict, note: str = "") -> None:
+    """Footer (scene, profile, version, note), profile label at the top right, then PNG and PDF
+    with the provenance (scene, config, package version, git revision) in their metadata."""
+    label = params.get("profile_label", "")
+    if label:
+        fig.text(0.995, 0.995, label, ha="right", va="top", fontsize=7.5, color="C3",
+                 weight="bold")
+    add_provenance(fig, scene_names(prov), params.get("profile", ""),
+                   f"git {prov.get('git_revision', '') or 'unknown'}" + (f" | {note}" if note else ""))
+    fig.tight_layout(rect=(0, 0.035, 1, 0.97))
+    text = {k: str(v) for k, v in prov.items()}
+    png_meta = {"Title": params.get("figure", ""), "Software": f"scoursph {__version__}", **text}
+    fig.savefig(outputs["png"], dpi=params.get("dpi", 150), metadata=png_meta)
+    if "pdf" in outputs:
+        fig.savefig(outputs["pdf"], metadata={"Title": params.get("figure", ""),
+                                              "Subject": label,
+                                              "Keywords": json.dumps(text),
+                                              "Creator": f"scoursph {__version__}"})
+    plt.close(fig)
+
+
+MISSING_MEASUREMENTS = ("laboratory data of Ben Meftah & Mossa (2006) not bundled: "
+                        "simulation only")

@@ -1,0 +1,38 @@
+"""Fig. 11: regions of B-jump and wave jump in the (Fr1, h2/h1) plane."""
+import numpy as np
+
+from .style import figure
+
+MARKERS = {"B-jump": ("s", "C0"), "wave jump": ("o", "C3"), "undetermined": ("x", "0.5")}
+
+
+def plot_regime(points, boundary, path, params: dict):
+    """points: DataFrame Fr1, depth_ratio, label (the sweep); boundary: {a, b, wave_side} of
+    h2/h1 = a + b ln Fr1 or None; path: DataFrame Fr1, depth_ratio indexed by t [s] (T21)."""
+    fig, axes = figure(params, height_in=4.0)
+    ax = axes[0, 0]
+    for label, (marker, colour) in MARKERS.items():
+        part = points[points["label"] == label]
+        if len(part):
+            ax.scatter(part["Fr1"], part["depth_ratio"], marker=marker, c=colour, s=36,
+                       label=f"sweep: {label} ({len(part)})", zorder=3)
+    valid = path.dropna(subset=["Fr1", "depth_ratio"])
+    if len(valid):
+        line = ax.scatter(valid["Fr1"], valid["depth_ratio"], c=valid.index, cmap="viridis",
+                          s=8, zorder=2, label="T21 run over time")
+        ax.plot(valid["Fr1"], valid["depth_ratio"], "-", color="0.6", lw=0.6, zorder=1)
+        fig.colorbar(line, ax=ax, label="t [s] (T21 run)")
+    froude = np.concatenate([points["Fr1"].dropna().values, valid["Fr1"].values])
+    if boundary is not None and froude.size:
+        span = np.linspace(max(froude.min() * 0.9, 1e-3), froude.max() * 1.1, 100)
+        ax.plot(span, boundary["a"] + boundary["b"] * np.log(span), "k--",
+                label=f"boundary h2/h1 = {boundary['a']:.2f} + {boundary['b']:.2f} ln Fr1 "
+                      f"(wave jumps {boundary['wave_side']})")
+    else:
+        ax.text(0.02, 0.02, "no boundary: the sweep found one jump type only",
+                transform=ax.transAxes, fontsize=7)
+    ax.set(xlabel="Fr1 = U1 / sqrt(g h1) [-] (over the crest)",
+           ylabel="h2 / h1 [-] (h2 over the downstream bed)",
+           title="regions of occurrence of each jump type")
+    ax.legend(fontsize=7, loc="upper left")
+    return fig

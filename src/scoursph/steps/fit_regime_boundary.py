@@ -1,0 +1,45 @@
+"""Rule fit_regime_boundary: the sweep's points in the (Fr1, h2/h1) plane and their boundary.
+
+    python -m scoursph.steps.fit_regime_boundary --in jumps="A/jumps.csv B/jumps.csv ..."
+           --out points=regime.csv --out boundary=boundary.json --params JSON
+
+params: settle_time_s [s]; points {name: [Fr1, h2/h1]} as imposed (in the order of the inputs).
+Each point is the median of its settled snapshots with the majority label
+(scoursph.post.regime); the boundary is h2/h1 = a + b ln(Fr1), or null when the sweep found
+only one jump type.
+"""
+import sys
+
+import pandas as pd
+
+from ..post.regime import WAVE_JUMP, fit_log_boundary, sweep_point
+from . import common
+
+
+def run(inputs, outputs, params):
+    paths = common.split_paths(inputs["jumps"])
+    names = list(params["points"])
+    rows = []
+    for name, path in zip(names, paths):
+        history = pd.read_csv(path, comment="#", index_col="time")
+        imposed = params["points"][name]
+        rows.append({"point": name, "Fr1_imposed": imposed[0], "depth_ratio_imposed": imposed[1],
+                     **sweep_point(history, params["settle_time_s"])})
+    points = pd.DataFrame(rows).set_index("point")
+    decided = points[points["label"] != "undetermined"]
+    boundary = fit_log_boundary(decided["Fr1"], decided["depth_ratio"],
+                                decided["label"] == WAVE_JUMP)
+    prov = common.provenance(params, paths)
+    common.write_csv(points, outputs["points"], prov)
+    common.write_json({"boundary": boundary,
+                       "form": "h2/h1 = a + b ln(Fr1)", "points": int(len(points)),
+                       "decided": int(len(decided))}, outputs["boundary"], prov)
+    return points, boundary
+
+
+def main(argv=None) -> int:
+    return common.main(run, argv, __doc__.splitlines()[0])
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,32 @@
+"""Rule plot_fig11_regime_diagram: Fig. 11, jump types in the (Fr1, h2/h1) plane.
+
+    python -m scoursph.steps.plot_fig11_regime_diagram --in points=regime.csv
+           --in boundary=boundary.json --in path=T21/jumps.csv --out png=F.png --out pdf=F.pdf
+           --params JSON
+"""
+import json
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from ..figures.fig11_regime_diagram import plot_regime
+from ..figures.style import save_figure
+from . import common
+
+
+def run(inputs, outputs, params):
+    points = pd.read_csv(inputs["points"], comment="#", index_col="point")
+    boundary = json.loads(Path(inputs["boundary"]).read_text())["boundary"]
+    path = pd.read_csv(inputs["path"], comment="#", index_col="time")
+    fig = plot_regime(points, boundary, path, params)
+    save_figure(fig, outputs, common.provenance(params, list(inputs.values())), params,
+                "sweep: rigid-bed drop (sill_fixed_bed) with --set inflow / tailwater")
+
+
+def main(argv=None) -> int:
+    return common.main(run, argv, __doc__.splitlines()[0])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
