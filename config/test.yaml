@@ -27,11 +27,13 @@ simulations:
         - output.end_time=0.3
         - output.interval=0.05
         - output.probes.from_time=0.1
+        - output.bed.interval=0.05
       smoke_fine:
         - resolution.dx=0.016
         - output.end_time=0.2
         - output.interval=0.05
         - output.probes.from_time=0.1
+        - output.bed.interval=0.05
   # ---- end of the T21 block ----
 t21:
   simulation: t21_scour
@@ -62,8 +64,8 @@ regime_sweep:
   settle_time_s: 0.1
   jump: {x_range: [0.2, 0.7], x1: 0.1, z_bottom1: 0.0, x2: 0.9, z_bottom2: -0.084}
   points:
-    F10_Y25: [1.0, 2.5]
-    F15_Y40: [1.5, 4.0]
+    - {name: F10_Y25, Fr1: 1.0, depth_ratio: 2.5}
+    - {name: F15_Y40, Fr1: 1.5, depth_ratio: 4.0}
 figures:
   dam_break_validation:
     simulation: dam_break

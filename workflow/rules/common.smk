@@ -49,7 +49,7 @@ def sweep_overrides(sweep, point):
     discharge q = U1 h1. The sound speed scales with the fastest expected flow, the jet after a
     lossless fall from the crest: sqrt(2 g (U1^2 / 2g + h1 + drop)), with a 20 % margin.
     """
-    froude, ratio = sweep["points"][point]
+    froude, ratio = SWEEP_POINTS[point]
     scene = yaml.safe_load(open(sweep["scene"]))
     crest_end = scene["fluid"][0]["rectangle"][2]
     outlet = scene["fluid"][1]["rectangle"][2]
@@ -67,11 +67,12 @@ def sweep_overrides(sweep, point):
             f"sound_speed.velocity_scale={jet:.3g}"]
 
 
+SWEEP_POINTS = {p["name"]: (p["Fr1"], p["depth_ratio"]) for p in config["regime_sweep"]["points"]}
 # The sweep's points are variants of one more simulation, so that run_sph runs them as any other.
 config["simulations"][SWEEP] = {
     "scene": config["regime_sweep"]["scene"],
     "variants": {p: sweep_overrides(config["regime_sweep"], p)
-                 for p in config["regime_sweep"]["points"]}}
+                 for p in SWEEP_POINTS}}
 
 
 def cli_args(flag, files):

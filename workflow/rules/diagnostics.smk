@@ -96,14 +96,14 @@ rule fit_regime_boundary:
     """The sweep's points in the (Fr1, h2/h1) plane and the logarithmic boundary between them."""
     input:
         jumps=expand("results/diagnostics/{simulation}/{variant}/jumps.csv",
-                     simulation=SWEEP, variant=list(config["regime_sweep"]["points"])),
+                     simulation=SWEEP, variant=list(SWEEP_POINTS)),
         step=step_module("fit_regime_boundary"),
     output:
         points="results/diagnostics/regime_sweep/regime.csv",
         boundary="results/diagnostics/regime_sweep/boundary.json",
     params:
         io=step_io,
-        cfg=params_json({k: config["regime_sweep"][k] for k in ("settle_time_s", "points")}),
+        cfg=params_json(settle_time_s=config["regime_sweep"]["settle_time_s"], points=SWEEP_POINTS),
     log:
         "logs/fit_regime_boundary.log",
     benchmark:

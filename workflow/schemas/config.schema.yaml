@@ -86,13 +86,16 @@ properties:
       settle_time_s: {type: number, minimum: 0}
       jump: {$ref: "#/$defs/jump_stations"}
       points:
-        type: object
-        minProperties: 1
-        additionalProperties:
-          type: array
-          items: {type: number, exclusiveMinimum: 0}
-          minItems: 2
-          maxItems: 2
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, Fr1, depth_ratio]
+          properties:
+            name: {type: string, pattern: "^[A-Za-z0-9_.]+$"}
+            Fr1: {type: number, exclusiveMinimum: 0}
+            depth_ratio: {type: number, exclusiveMinimum: 0}
   figures:
     type: object
     required: [dam_break_validation, sill_flow_field, style]

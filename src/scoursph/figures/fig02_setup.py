@@ -22,15 +22,15 @@ def plot_setup(columns: dict, scene_config: dict, params: dict):
                label="water")
     for inflow in scene_config.get("inflow", []):
         top = inflow["bed"] + inflow["depth"]
-        ax.annotate("", (inflow["x"] + 0.08, top + 0.03), (inflow["x"], top + 0.03),
+        ax.annotate("", (inflow["x"] + 0.1, top + 0.03), (inflow["x"], top + 0.03),
                     arrowprops={"arrowstyle": "->", "color": "k"})
-        ax.text(inflow["x"], top + 0.045,
-                f"inflow h1 = {inflow['depth']:.3f} m, U = {inflow['velocity']:.3f} m/s",
+        ax.text(inflow["x"], top + 0.05,
+                f"inflow: h1 = {inflow['depth']:.3f} m\nU_c = {inflow['velocity']:.3f} m/s",
                 fontsize=7)
     for outflow in scene_config.get("outflow", []):
         top = outflow["bed"] + outflow["depth"]
         ax.axvline(outflow["x"], color="0.3", ls=":", lw=0.8)
-        ax.text(outflow["x"] - 0.01, top + 0.045, f"outlet holds h2 = {outflow['depth']:.3f} m",
+        ax.text(outflow["x"] - 0.01, top + 0.05, f"outlet holds\nh2 = {outflow['depth']:.3f} m",
                 fontsize=7, ha="right")
     sand_top = np.max(z[sand]) if sand.any() else np.nan
     sand_bottom = np.min(z[sand]) if sand.any() else np.nan
@@ -40,6 +40,7 @@ def plot_setup(columns: dict, scene_config: dict, params: dict):
                 f"sand {sand_top - sand_bottom + scene_config['resolution']['dx']:.2f} m",
                 fontsize=7, va="center")
     ax.set(xlabel="x [m] (from the sill's downstream face)", ylabel="z [m] (from the crest)",
-           aspect="equal", title="T21 set-up and initial conditions (t = 0)")
-    ax.legend(fontsize=7, loc="upper right", markerscale=4)
+           aspect="equal", ylim=(float(z.min()) - 0.02, float(z.max()) + 0.17),
+           title="T21 set-up and initial conditions (t = 0)")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), markerscale=4, ncol=3)
     return fig

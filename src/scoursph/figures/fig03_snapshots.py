@@ -9,7 +9,13 @@ def plot_snapshots(snapshots, params: dict, window=None):
     """snapshots: particle Datasets (scoursph.io.read_snapshot) in time order; window
     (x_min, x_max, z_min, z_max) [m] or None for all particles."""
     rows = len(snapshots)
-    fig, axes = figure(params, rows=rows, height_in=1.55, sharex=True)
+    fig, axes = figure(params, rows=rows, height_in=1.55, sharex=True, sharey=True)
+    if window is None:
+        pad = 2.0 * snapshots[0].attrs.get("dx", 0.01)
+        window = (min(float(s["x"].min()) for s in snapshots) - pad,
+                  max(float(s["x"].max()) for s in snapshots) + pad,
+                  min(float(s["z"].min()) for s in snapshots) - pad,
+                  max(float(s["z"].max()) for s in snapshots) + pad)
     for ax, snap in zip(axes[:, 0], snapshots):
         kind, phase = snap["kind"].values, snap["phase"].values
         x, z = snap["x"].values, snap["z"].values
@@ -22,9 +28,7 @@ def plot_snapshots(snapshots, params: dict, window=None):
             ax.scatter(x[mask], z[mask], s=size, c=colour, lw=0, rasterized=True)
         ax.text(0.01, 0.9, f"t = {snap.attrs['time']:.2f} s", transform=ax.transAxes,
                 fontsize=8, va="top", bbox={"fc": "w", "ec": "none", "alpha": 0.8})
-        ax.set(ylabel="z [m]", aspect="equal")
-        if window is not None:
-            ax.set(xlim=window[:2], ylim=window[2:])
+        ax.set(ylabel="z [m]", aspect="equal", xlim=window[:2], ylim=window[2:])
         ax.grid(False)
     axes[-1, 0].set_xlabel("x [m]")
     axes[0, 0].set_title("water (blue) and granular (yellow) phases")

@@ -19,7 +19,8 @@ def plot_velocity_hole(flow, bed_profile, params: dict, window: dict, measured_b
     arrows = ax.quiver(x, z, u, w, speed, cmap="viridis", scale=params.get("arrow_scale", 8.0),
                        scale_units="width", width=0.0025)
     fig.colorbar(arrows, ax=ax, label="|V_xz| [m/s]", shrink=0.9)
-    ax.quiverkey(arrows, 0.85, 1.03, 0.5, "0.5 m/s", labelpos="E", fontproperties={"size": 7})
+    ax.quiverkey(arrows, 0.05, 0.93, 0.5, "0.5 m/s", labelpos="E", coordinates="axes",
+                 fontproperties={"size": 7})
     draw_bed_and_surface(ax, part["mean_fraction_sediment"])
     ax.plot(bed_profile["x"], bed_profile.values, "o", ms=2, color="C0",
             label="simulated bed profile")
@@ -28,8 +29,8 @@ def plot_velocity_hole(flow, bed_profile, params: dict, window: dict, measured_b
                 label="measured bed (data/measurements)")
     ax.set(xlabel="x [m] (from the sill)", ylabel="z [m]", aspect="equal",
            xlim=(window["x_min"], window["x_max"]), ylim=(window["z_min"], window["z_max"]),
-           title=f"time-mean velocity, t = {flow.attrs['mean_from_s']:g}-"
-                 f"{flow.attrs['mean_to_s']:g} s ({flow.attrs['mean_snapshots']} snapshots)")
+           title=f"time-mean velocity, t = {flow.attrs['mean_from_s']:.2f}-"
+                 f"{flow.attrs['mean_to_s']:.2f} s ({flow.attrs['mean_snapshots']} snapshots)")
     ax.legend(fontsize=7, loc="lower right")
     ax.grid(False)
     return fig

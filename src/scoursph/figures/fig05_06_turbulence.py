@@ -41,7 +41,7 @@ def plot_turbulence(stats, quantities, params: dict):
         return fig
     x_label = "x / x_s" if stats.attrs.get("scaling", "").startswith("simulated") else "x [m]"
     fig = plot_profiles(stats, quantities, params, x_label)
-    fig.suptitle(f"probe record t = {stats.attrs.get('t_from', float('nan')):g}-"
-                 f"{stats.attrs.get('t_to', float('nan')):g} s, {stats.attrs.get('samples', '?')} "
-                 "samples", fontsize=8)
+    fig.suptitle(f"probe record t = {stats.attrs.get('t_from', float('nan')):.2f}-"
+                 f"{stats.attrs.get('t_to', float('nan')):.2f} s, "
+                 f"{stats.attrs.get('samples', '?')} samples", fontsize=8)
     return fig

@@ -13,8 +13,8 @@ def plot_vorticity_streamlines(flow, params: dict, window: dict):
         field_panel(fig, ax, snap["omega"], params.get("cmap_vorticity", "RdBu_r"),
                     params.get("omega_limit", 30.0), "omega [1/s] (> 0 clockwise)",
                     f"({letter}) t = {float(snap['time']):.2f} s")
-        ax.streamplot(snap["x"].values, snap["z"].values, np.nan_to_num(snap["u"].values),
-                      np.nan_to_num(snap["w"].values), color="k", linewidth=0.4,
+        ax.streamplot(snap["x"].values, snap["z"].values, np.ma.masked_invalid(snap["u"].values),
+                      np.ma.masked_invalid(snap["w"].values), color="k", linewidth=0.4,
                       arrowsize=0.5, density=params.get("streamline_density", 1.2))
         draw_bed_and_surface(ax, snap["fraction_sediment"], snap["surface"])
         ax.set(xlim=(window["x_min"], window["x_max"]), ylim=(window["z_min"], window["z_max"]))

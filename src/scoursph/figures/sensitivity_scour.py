@@ -8,11 +8,11 @@ def plot_sensitivity(variants: dict, params: dict, table1_zs: float | None = Non
     top, bottom = axes[0, 0], axes[1, 0]
     for k, (name, (scour, bed)) in enumerate(variants.items()):
         colour = f"C{k % 10}"
-        top.plot(scour.index, scour["max_depth"], color=colour, label=name)
+        top.plot(scour.index, scour["max_depth"], ".-", ms=3, color=colour, label=name)
         if bed.sizes.get("time", 0):
             last = bed.isel(time=-1)
             bottom.plot(bed["x"].values - bed.attrs.get("x_origin", 0.0), last.values,
-                        color=colour, label=f"{name}, t = {float(last['time']):g} s")
+                        color=colour, label=f"{name}, t = {float(last['time']):.1f} s")
     if table1_zs is not None:
         top.axhline(table1_zs, color="k", ls="--", lw=0.8, label="Table 1 z_s (measured)")
     top.set(xlabel="t [s]", ylabel="z_s [m]", title="maximum scour depth")

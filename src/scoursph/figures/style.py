@@ -40,8 +40,8 @@ def save_figure(fig, outputs: dict, prov: dict, params: dict, note: str = "") ->
         fig.text(0.995, 0.995, label, ha="right", va="top", fontsize=7.5, color="C3",
                  weight="bold")
     add_provenance(fig, scene_names(prov), params.get("profile", ""),
-                   f"git {prov.get('git_revision', '') or 'unknown'}" + (f" | {note}" if note else ""))
-    fig.tight_layout(rect=(0, 0.035, 1, 0.97))
+                   f"git {prov.get('git_revision', '') or 'unknown'}" + (f"\n{note}" if note else ""))
+    fig.tight_layout(rect=(0, 0.06 if note else 0.035, 1, 0.97))
     text = {k: str(v) for k, v in prov.items()}
     png_meta = {"Title": params.get("figure", ""), "Software": f"scoursph {__version__}", **text}
     fig.savefig(outputs["png"], dpi=params.get("dpi", 150), metadata=png_meta)

@@ -20,7 +20,7 @@ def run(inputs, outputs, params):
     jumps = pd.read_csv(inputs["jumps"], comment="#", index_col="time")
     phases = jump_phases(jumps) if len(jumps) else {}
     fig = plot_scour_evolution(scour, phases, params, params.get("z_s_m"))
-    text = ", ".join(f"{name}: {t0:g}-{t1:g} s" for name, (t0, t1) in phases.items())
+    text = ", ".join(f"{name}: {t0:.1f}-{t1:.1f} s" for name, (t0, t1) in phases.items())
     save_figure(fig, outputs, common.provenance(params, [inputs["scour"], inputs["jumps"]]),
                 params, f"phases from the jump type: {text}")
     return phases
