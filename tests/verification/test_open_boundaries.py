@@ -10,6 +10,7 @@ from ..conftest import SCENES
 
 RHO, U_C, H1 = 1000.0, 0.686, 0.048     # config/scenes/sill_fixed_bed.yaml (Table 1)
 TARGET = RHO * U_C * H1                  # 32.93 kg/m/s per unit width
+REMOVED = ("removed_mass_kg_per_m", "backflow_mass_kg_per_m", "escaped_mass_kg_per_m")
 
 
 @pytest.fixture(scope="module")
@@ -23,11 +24,12 @@ def log(tmp_path_factory):
 
 
 def test_mass_balance_closes(log):
-    """stored(t) - stored(0) = created - removed: no particle appears or vanishes elsewhere.
-    Tolerance 1 % of the inflow (issue 4); particle accounting makes it round-off."""
+    """stored(t) - stored(0) = created - removed (outlet, backflow over the inlet, splashes):
+    no particle appears or vanishes elsewhere. Tolerance 1 % of the inflow (issue 4);
+    particle accounting makes it round-off."""
     stored = log["stored_mass_kg_per_m"] - log["stored_mass_kg_per_m"].iloc[0]
     created = log["created_mass_kg_per_m"] - log["created_mass_kg_per_m"].iloc[0]
-    removed = log["removed_mass_kg_per_m"] - log["removed_mass_kg_per_m"].iloc[0]
+    removed = sum(log[key] - log[key].iloc[0] for key in REMOVED)
     inflow = log["entered_mass_kg_per_m"].iloc[-1]
     imbalance = np.abs(stored - (created - removed)).max()
     assert imbalance < 0.01 * inflow

@@ -340,6 +340,10 @@ class Model:
                     f"{s.live('x')[fluid][worst]:.4f} m, z = {s.live('z')[fluid][worst]:.4f} m; "
                     f"{beyond} particles beyond {max_density_deviation:.0%} (limits: more than "
                     f"max(10, {isolated_fraction:.1%}) of them, or any beyond {hard_limit:.0%})")
+        if s.layout != self.layout_at_build:
+            # particles were added or removed at the end of the step: the list is stale (the
+            # next evaluation would rebuild it at these same positions)
+            self.rebuild_neighbours(s)
         ids = np.flatnonzero(fluid).astype(np.uint32)
         nearest, where = walls.nearest_wall_distance(ids, s.x, s.z, self.neighbours, self.count,
                                                      self.moving_count, self.period_x)

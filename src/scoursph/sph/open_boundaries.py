@@ -40,7 +40,7 @@ import numpy as np
 
 from ..post.depth import depth_profile, first_deeper_than
 from .eos import density_from_pressure
-from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW
+from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT
 from .turbulence import inflow_turbulence
 
 
@@ -164,6 +164,7 @@ class OutflowBuffer:
         self.sound_speed = scene.sound_speed
         self.removed = 0
         self.removed_mass = 0.0
+        self.removed_sediment_mass = 0.0     # of removed_mass [kg/m]
         gate = spec.get("tailgate")
         self.tailgate = Tailgate(gate, self.depth, self.bed, scene.dx, self.x_out) if gate else None
 
@@ -199,10 +200,13 @@ class OutflowBuffer:
         if np.any(leaving):
             self.removed += int(leaving.sum())
             self.removed_mass += float(s.live("mass")[leaving].sum())
+            sediment = leaving & (s.live("phase") == PHASE_SEDIMENT)
+            self.removed_sediment_mass += float(s.live("mass")[sediment].sum())
             s.remove(leaving)
 
     def log_fields(self, model, s):
-        fields = {"n_removed": self.removed, "removed_mass_kg_per_m": self.removed_mass}
+        fields = {"n_removed": self.removed, "removed_mass_kg_per_m": self.removed_mass,
+                  "removed_sediment_mass_kg_per_m": self.removed_sediment_mass}
         if self.tailgate:
             fields.update(outlet_depth_m=self.tailgate.depth, toe_m=self.tailgate.toe)
         return fields
