@@ -71,10 +71,10 @@ regime_sweep:                  # Fig. 11: clear-water runs over the rigid-bed dr
   h1_m: 0.048                  # inflow depth over the crest (Table 1 h_c)
   drop_m: 0.084                # crest above the lowered bed (Table 1 z_s)
   common:
-    - resolution.dx=0.012
-    - output.end_time=8.0
+    - resolution.dx=0.012      # 4 particles across h1; 1 s costs ~18 s on one loaded core
+    - output.end_time=10.0     # 9 points x ~3 min on 1 thread each: ~15 min on 2 cores
     - output.interval=0.25
-  settle_time_s: 4.0           # classify the snapshots after this time
+  settle_time_s: 5.0           # classify the snapshots after this time (the jump has settled)
   jump: {x_range: [0.2, 0.7], x1: 0.1, z_bottom1: 0.0, x2: 0.9, z_bottom2: -0.084}
   points:                      # Fr1 and h2/h1 as imposed at the inflow and the outlet (a list:
                                # a profile's list replaces the default's, a mapping would merge)

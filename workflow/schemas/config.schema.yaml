@@ -21,6 +21,8 @@ $defs:
 properties:
   profile: {type: string}
   profile_label: {type: string, description: "drawn on every figure"}
+  run_threads: {type: integer, minimum: 1,
+                description: "threads of a T21 run (default: all cores; the SLURM profile sets it)"}
   reference_dir: {type: string}
   measurements_dir: {type: string, description: "laboratory data a user supplies (README there)"}
   simulations:
