@@ -1,20 +1,41 @@
-"""The Snakemake DAG: dry run, the test profile end-to-end in a temp copy, idempotence, lint."""
+"""The Snakemake DAG: dry runs of every profile, the test profile end-to-end in a temp copy,
+idempotence, a style change that reruns one figure only, the report, lint, the SLURM profile."""
+import importlib.util
 import os
+import re
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import pandas as pd
 import pytest
+import yaml
 
 from ..conftest import REPO
 
+PAPER_FIGURES = ("fig02_setup", "fig03_snapshots", "fig04_velocity_hole",
+                 "fig05_turbulence_intensity", "fig06_tke", "fig07_vorticity_streamlines",
+                 "fig08_okubo_weiss_early", "fig09_okubo_weiss_equilibrium",
+                 "fig10_convective_acceleration", "fig11_regime_diagram",
+                 "fig12_scour_profiles", "fig13_scour_evolution", "sensitivity_scour")
 
-def snakemake(cwd, *args):
+
+def snakemake(cwd, *args, cores=("--cores", "2")):
     bin_dir = Path(sys.executable).parent        # the rules call `python` of this environment
     env = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}"}
-    return subprocess.run([str(bin_dir / "snakemake"), "--cores", "2", *args], cwd=cwd,
+    return subprocess.run([str(bin_dir / "snakemake"), *cores, *args], cwd=cwd,
                           capture_output=True, text=True, timeout=600, env=env)
+
+
+def planned_jobs(result) -> dict:
+    """{rule: count} from the job-stats table of a dry run."""
+    jobs = {}
+    for line in result.stdout.splitlines():
+        match = re.fullmatch(r"(\w+)\s+(\d+)", line.strip())
+        if match and match.group(1) != "total":
+            jobs[match.group(1)] = int(match.group(2))
+    return jobs
 
 
 @pytest.fixture(scope="module")
@@ -26,19 +47,66 @@ def workdir(tmp_path_factory):
     return work
 
 
-def test_dry_run_of_default_profile(workdir):
+def test_dry_run_of_default_profile_plans_every_output(workdir):
     result = snakemake(workdir, "-n")
     assert result.returncode == 0, result.stderr[-2000:]
-    assert "run_sph" in result.stdout and "plot_dam_break_validation" in result.stdout
+    jobs = planned_jobs(result)
+    for name in PAPER_FIGURES:
+        assert jobs.get(f"plot_{name}") == 1, name
+    assert jobs["make_table2_willmott"] == 1
+    sweep = yaml.safe_load((workdir / "config/config.yaml").read_text())["regime_sweep"]
+    assert len(sweep["points"]) >= 8
+    # runs: dam break, sill, the sweep and the T21 resolution pair
+    assert jobs["run_sph"] == 2 + len(sweep["points"]) + 2
+
+
+def test_dry_run_of_paper_profile_runs_every_sensitivity_variant(workdir):
+    result = snakemake(workdir, "-n", "--configfile", "config/paper.yaml")
+    assert result.returncode == 0, result.stderr[-2000:]
+    for variant in ("phi35", "phi45", "etamax0.1", "cohesion0", "cohesion20", "dx3mm"):
+        assert f"results/sims/t21_scour/{variant}/particles.h5" in result.stdout, variant
 
 
 def test_test_profile_end_to_end_then_nothing_to_do(workdir):
     first = snakemake(workdir, "--configfile", "config/test.yaml")
     assert first.returncode == 0, first.stderr[-3000:]
-    assert (workdir / "results/figures/dam_break_validation.png").stat().st_size > 10_000
+    figures = workdir / "results/figures"
+    assert (figures / "dam_break_validation.png").stat().st_size > 10_000
+    for name in PAPER_FIGURES:
+        assert (figures / f"{name}.png").stat().st_size > 10_000, name
+        assert (figures / f"{name}.pdf").stat().st_size > 5_000, name
+    table = pd.read_csv(workdir / "results/tables/table2_willmott.csv", comment="#")
+    assert len(table) == 8
+    assert table["compared_against"].str.contains("smoke_fine").sum() == 6
+    progress = (workdir / "logs/run_sph/t21_scour_smoke.log").read_text()
+    assert "z_s =" in progress and "ETA" in progress
     second = snakemake(workdir, "--configfile", "config/test.yaml", "-n")
     assert second.returncode == 0
     assert "Nothing to be done" in second.stdout + second.stderr
+
+
+def test_changing_one_figure_style_reruns_only_that_figure(workdir):
+    if not (workdir / "results/figures/fig12_scour_profiles.png").exists():
+        pytest.skip("needs the end-to-end test's outputs")
+    config = workdir / "config/test.yaml"
+    text = config.read_text()
+    config.write_text(text.replace("  fig12_scour_profiles: {}",
+                                   "  fig12_scour_profiles: {linewidth: 2.0}"))
+    try:
+        result = snakemake(workdir, "--configfile", "config/test.yaml", "-n")
+    finally:
+        config.write_text(text)
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert planned_jobs(result) == {"plot_fig12_scour_profiles": 1, "all": 1}
+
+
+def test_report_gathers_the_captions(workdir):
+    if not (workdir / "results/tables/table2_willmott.csv").exists():
+        pytest.skip("needs the end-to-end test's outputs")
+    result = snakemake(workdir, "--configfile", "config/test.yaml", "--report", "report.zip",
+                       cores=())
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert (workdir / "report.zip").stat().st_size > 100_000
 
 
 def test_lint_finds_nothing_but_the_conda_advice(workdir):
@@ -49,3 +117,11 @@ def test_lint_finds_nothing_but_the_conda_advice(workdir):
              if line.strip().startswith("* ")]
     assert lints, "expected snakemake --lint to report at least the conda advice"
     assert all("conda environment or container" in line for line in lints), lints
+
+
+@pytest.mark.skipif(importlib.util.find_spec("snakemake_executor_plugin_slurm") is None,
+                    reason="pip install -e '.[slurm]' for the SLURM executor plugin")
+def test_slurm_profile_parses(workdir):
+    result = snakemake(workdir, "--profile", "profiles/slurm", "-n", cores=())
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert planned_jobs(result)["run_sph"] >= 10

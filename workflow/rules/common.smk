@@ -6,9 +6,16 @@ from pathlib import Path
 
 import yaml
 
-# Every paper step is `python -m scoursph.steps.<rule>` with its files as --in/--out NAME=PATH
-# and its slice of config as one JSON --params (see src/scoursph/steps/common.py).
-STEP_SHELL = "NUMBA_NUM_THREADS={threads} python -m scoursph.steps.{rule} {params.io} --params {params.cfg:q} > {log} 2>&1"
+
+
+def step_shell(name="{params.module}"):
+    """`python -m scoursph.steps.NAME` with the files as --in/--out NAME=PATH and the config
+    slice as one JSON --params (see src/scoursph/steps/common.py). Rules made in a loop pass
+    the module as params.module (a loop variable in shell: would be read after the loop)."""
+    return (f"NUMBA_NUM_THREADS={{threads}} python -m scoursph.steps.{name} {{params.io}} "
+            "--params {params.cfg:q} > {log} 2>&1")
+
+
 GRAVITY = 9.81  # m/s^2
 PAPER_FIGURES = {
     "fig02_setup": 2, "fig03_snapshots": 3, "fig04_velocity_hole": 4,
@@ -77,18 +84,18 @@ config["simulations"][SWEEP] = {
 
 def cli_args(flag, files):
     return " ".join(f"{flag} {shlex.quote(f'{name}={path}')}" for name, path in files.items()
-                    if name != "step")
+                    if name not in ("step", "code"))
 
 
 def step_io(wildcards, input, output):
-    """--in NAME=PATH ... --out NAME=PATH ... for a step module (the step's own file left out)."""
+    """--in NAME=PATH ... --out NAME=PATH ... for a step module (its code files left out)."""
     named_in = {name: " ".join(value) if isinstance(value, list) else value
                 for name, value in input.items()}
-    return cli_args("--in", named_in) + " " + cli_args("--out", dict(output.items()))
+    return f'{cli_args("--in", named_in)} {cli_args("--out", dict(output.items()))}'
 
 
 def params_json(*slices, **extra):
-    """The config slice a rule sees, as JSON: the profile, then the named slices merged."""
+    """The config slice that one step sees, as JSON (the profile, then the slices merged)."""
     merged = {"profile": config["profile"], "profile_label": config["profile_label"]}
     for part in slices:
         merged.update(part)
@@ -118,6 +125,18 @@ def t21_diag(name, variant=None):
 
 def grids(simulation, variant):
     return f"results/grids/{simulation}/{variant}.nc"
+
+
+def figure_code(name):
+    """The figure module(s) and the shared style a figure step draws with (editing reruns it)."""
+    source = {"fig05_turbulence_intensity": "fig05_06_turbulence", "fig06_tke": "fig05_06_turbulence",
+              "fig08_okubo_weiss_early": "fig08_09_okubo_weiss",
+              "fig09_okubo_weiss_equilibrium": "fig08_09_okubo_weiss"}.get(name, name)
+    files = [f"src/scoursph/figures/{source}.py", "src/scoursph/figures/style.py"]
+    if name in ("fig04_velocity_hole", "fig07_vorticity_streamlines", "fig08_okubo_weiss_early",
+                "fig09_okubo_weiss_equilibrium", "fig10_convective_acceleration"):
+        files.append("src/scoursph/figures/field_maps.py")
+    return files
 
 
 def figure_outputs(name):

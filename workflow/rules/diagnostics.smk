@@ -20,7 +20,7 @@ rule compute_scour_metrics:
         runtime=10,
         mem_mb=2000,
     shell:
-        STEP_SHELL
+        step_shell("compute_scour_metrics")
 
 
 rule compute_flow_diagnostics:
@@ -43,7 +43,7 @@ rule compute_flow_diagnostics:
         runtime=10,
         mem_mb=4000,
     shell:
-        STEP_SHELL
+        step_shell("compute_flow_diagnostics")
 
 
 rule compute_turbulence_statistics:
@@ -66,7 +66,7 @@ rule compute_turbulence_statistics:
         runtime=10,
         mem_mb=2000,
     shell:
-        STEP_SHELL
+        step_shell("compute_turbulence_statistics")
 
 
 rule classify_jumps:
@@ -89,7 +89,7 @@ rule classify_jumps:
         runtime=10,
         mem_mb=2000,
     shell:
-        STEP_SHELL
+        step_shell("classify_jumps")
 
 
 rule fit_regime_boundary:
@@ -113,4 +113,4 @@ rule fit_regime_boundary:
         runtime=5,
         mem_mb=1000,
     shell:
-        STEP_SHELL
+        step_shell("fit_regime_boundary")

@@ -91,11 +91,13 @@ for _name in PAPER_FIGURES:
         input:
             **T21_FIGURE_INPUTS[_name],
             step=step_module(f"plot_{_name}"),
+            code=figure_code(_name),
         output:
             **figure_outputs(_name),
         params:
             io=step_io,
             cfg=figure_params(_name, T21_FIGURE_DATA.get(_name)),
+            module=f"plot_{_name}",
         log:
             f"logs/plot_{_name}.log",
         benchmark:
@@ -105,4 +107,4 @@ for _name in PAPER_FIGURES:
             runtime=10,
             mem_mb=2000,
         shell:
-            STEP_SHELL
+            step_shell()

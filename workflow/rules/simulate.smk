@@ -48,4 +48,4 @@ rule interpolate_grid:
         runtime=30,
         mem_mb=4000,
     shell:
-        STEP_SHELL
+        step_shell("interpolate_grid")

@@ -34,4 +34,4 @@ rule make_table2_willmott:
         runtime=10,
         mem_mb=4000,
     shell:
-        STEP_SHELL
+        step_shell("make_table2_willmott")
