@@ -9,13 +9,15 @@ def plot_snapshots(snapshots, params: dict, window=None):
     """snapshots: particle Datasets (scoursph.io.read_snapshot) in time order; window
     (x_min, x_max, z_min, z_max) [m] or None for all particles."""
     rows = len(snapshots)
-    fig, axes = figure(params, rows=rows, height_in=1.55, sharex=True, sharey=True)
     if window is None:
         pad = 2.0 * snapshots[0].attrs.get("dx", 0.01)
         window = (min(float(s["x"].min()) for s in snapshots) - pad,
                   max(float(s["x"].max()) for s in snapshots) + pad,
                   min(float(s["z"].min()) for s in snapshots) - pad,
                   max(float(s["z"].max()) for s in snapshots) + pad)
+    aspect = (window[3] - window[2]) / (window[1] - window[0])
+    panel = 0.8 * params.get("width_in", 7.0) * aspect + 0.35   # equal axes fill the width
+    fig, axes = figure(params, rows=rows, height_in=panel, sharex=True, sharey=True)
     for ax, snap in zip(axes[:, 0], snapshots):
         kind, phase = snap["kind"].values, snap["phase"].values
         x, z = snap["x"].values, snap["z"].values

@@ -16,7 +16,7 @@ def plot_scour_profiles(bed, times, params: dict):
     x = bed["x"].values - bed.attrs.get("x_origin", 0.0)
     for k, t in enumerate(chosen):
         ax.plot(x, bed.sel(time=t).values, color=cmap(k / max(1, len(chosen) - 1)),
-                label=f"t = {t:g} s")
+                label=f"t = {t:.3g} s")
     ax.axhline(bed.attrs.get("z_ref", 0.0), color="k", ls="--", lw=0.8, label="original bed")
     ax.set(xlabel="x [m] (from the sill)", ylabel="bed elevation z_b [m]",
            title="scour profiles (sediment fraction 0.5)")
