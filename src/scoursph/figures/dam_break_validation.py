@@ -11,8 +11,9 @@ HEIGHT_DATA = "martin_moyce_1952_residual_height_table6.csv"
 
 
 def plot_dam_break_validation(series: pd.DataFrame, reference_dir: Path, path: Path,
-                              label: str, scene: str, config: str) -> None:
-    """series: columns T, Z, tau, H (see ``scoursph.post.surge.dam_break_series``)."""
+                              label: str, scene: str, config: str, metadata=None) -> None:
+    """series: columns T, Z, tau, H (see ``scoursph.post.surge.dam_break_series``); metadata:
+    PNG text chunks (the provenance)."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
     left.plot(series["T"], series["Z"], "-", label=label)
     for name, marker, source in FRONT_DATA:
@@ -28,5 +29,5 @@ def plot_dam_break_validation(series: pd.DataFrame, reference_dir: Path, path: P
     right.legend()
     add_provenance(fig, scene, config)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
-    fig.savefig(path)
+    fig.savefig(path, metadata=metadata)
     plt.close(fig)

@@ -6,9 +6,9 @@ from .style import add_provenance, plt
 
 
 def plot_flow_field(grid: xr.Dataset, surface: xr.DataArray, path, title: str, scene: str,
-                    config: str, particles=None) -> None:
+                    config: str, particles=None, metadata=None) -> None:
     """grid: u, w [m/s] on (z, x) with coords x, z [m]; surface: z_s(x) [m]; particles: optional
-    (x, z) of wall particles drawn in grey."""
+    (x, z) of wall particles drawn in grey; metadata: PNG text chunks (the provenance)."""
     x, z = grid["x"].values, grid["z"].values
     u, w = grid["u"].values, grid["w"].values
     speed = np.hypot(u, w)
@@ -24,5 +24,5 @@ def plot_flow_field(grid: xr.Dataset, surface: xr.DataArray, path, title: str, s
     ax.legend(loc="upper right", fontsize=7)
     add_provenance(fig, scene, config)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
-    fig.savefig(path)
+    fig.savefig(path, metadata=metadata)
     plt.close(fig)

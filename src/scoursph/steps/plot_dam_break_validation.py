@@ -10,13 +10,17 @@ from pathlib import Path
 from ..figures.dam_break_validation import plot_dam_break_validation
 from ..io import run_attributes
 from ..post.surge import dam_break_series
+from . import common
 
 
 def run(run_dir, reference_dir, png, csv, column_width, label, config):
     series = dam_break_series(run_dir, column_width)
-    series.to_csv(csv, index=False)
+    prov = common.provenance({"profile": config, "column_width": column_width, "label": label},
+                             [run_dir])
+    common.write_csv(series, csv, prov, index=False)
     scene = str(run_attributes(run_dir).get("scene", "")).split("\n", 1)[0].replace("name: ", "")
-    plot_dam_break_validation(series, Path(reference_dir), Path(png), label, scene, config)
+    plot_dam_break_validation(series, Path(reference_dir), Path(png), label, scene, config,
+                              metadata={k: str(v) for k, v in prov.items()})
 
 
 def main(argv=None) -> int:

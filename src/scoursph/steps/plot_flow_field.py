@@ -14,6 +14,7 @@ from ..figures.flow_field import plot_flow_field
 from ..io import read_snapshot, snapshot_times
 from ..post.fields import free_surface_line
 from ..post.grid import GridSpec, interpolate_snapshot
+from . import common
 
 
 def mean_grid(run_dir, from_time, spacing):
@@ -39,8 +40,11 @@ def run(run_dir, png, from_time=None, spacing=None, config=""):
     surface = free_surface_line(grid)
     label = (f"t = {times[0]:.2f} s" if len(times) == 1
              else f"mean over {len(times)} snapshots, t = {times[0]:.1f}-{times[-1]:.1f} s")
+    prov = common.provenance({"profile": config, "from_time": from_time, "spacing": spacing},
+                             [run_dir])
     plot_flow_field(grid, surface, png, f"{last.attrs['scene']}: velocity, {label}",
-                    last.attrs["scene"], config, particles=walls)
+                    last.attrs["scene"], config, particles=walls,
+                    metadata={k: str(v) for k, v in prov.items()})
     return grid, surface
 
 
