@@ -67,8 +67,12 @@ T21_FIGURE_INPUTS = {
                              "path": t21_diag("jumps.csv")},
     "fig12_scour_profiles": {"bed": t21_diag("bed.nc")},
     "fig13_scour_evolution": {"scour": t21_diag("scour.csv"), "jumps": t21_diag("jumps.csv")},
-    "sensitivity_scour": {"scour": [t21_diag("scour.csv", v) for v in T21["sensitivity"]],
-                          "bed": [t21_diag("bed.nc", v) for v in T21["sensitivity"]]},
+    "sensitivity_scour": {
+        "scour": expand("results/diagnostics/{simulation}/{variant}/scour.csv",
+                        simulation=T21_SIM, variant=T21["sensitivity"]),
+        "bed": expand("results/diagnostics/{simulation}/{variant}/bed.nc",
+                      simulation=T21_SIM, variant=T21["sensitivity"]),
+    },
 }
 T21_FIGURE_DATA = {  # the slice of the t21 config each figure draws
     "fig02_setup": {"overrides": config["simulations"][T21_SIM]["variants"][MAIN]},
