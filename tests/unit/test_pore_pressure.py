@@ -66,3 +66,22 @@ def test_a_splash_particle_above_the_surface_does_not_raise_it():
     centre = int(0.6025 / DX)
     assert abs(model.surface[centre] - sloping_surface(0.6)) < 2 * DX
     assert pore[n] == 0.0
+
+
+def test_the_bed_surface_rule_carries_the_water_pressure_on_the_bed_into_the_pores():
+    """With the hydrostatic water of the sloping surface plus a jet's stagnation pressure of
+    500 Pa on the bed, the bed-surface rule's effective stress is still the submerged weight
+    within 5 % (more than 2 dx deep); the free-surface rule misses by 500 Pa."""
+    from scoursph.sph.pore_pressure import BedSurfacePorePressure
+    s = bed_under_sloping_surface()
+    n = s.n
+    s.p[:n] += 500.0 * (s.kind[:n] == KIND_FLUID)     # the same excess through water and bed
+    pore = np.zeros(n)
+    BedSurfacePorePressure(0.0, 1.2, DX, RHO_W * G).update(s, KIND_FLUID, KIND_WALL, pore)
+    sand = (s.phase[:n] == PHASE_SEDIMENT) & (s.z[:n] < BED_TOP - 2 * DX)
+    submerged = (RHO_SAT - RHO_W) * G * (BED_TOP - s.z[:n][sand])
+    error = np.abs((s.p[:n][sand] - pore[sand]) / submerged - 1.0)
+    assert error.max() < 0.05, f"largest relative error {error.max():.3f}"
+    free = np.zeros(n)
+    LocalSurfacePorePressure(0.0, 1.2, DX, RHO_W * G).update(s, KIND_FLUID, KIND_WALL, free)
+    assert np.median(s.p[:n][sand] - free[sand] - submerged) > 450.0

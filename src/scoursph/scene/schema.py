@@ -40,6 +40,10 @@ MATERIAL = {
         "yield_pressure": {"enum": ["effective", "total"], "default": "effective",
                            "description": "pressure in Eq. 4: total, or minus the hydrostatic "
                                           "pore pressure of the water above the particle"},
+        "pore_pressure": {"enum": ["bed_surface", "free_surface"], "default": "bed_surface",
+                          "description": "hydrostatic pore pressure from the water pressure "
+                                         "on the bed surface (bed_surface) or from the local "
+                                         "free surface (free_surface); sph/pore_pressure.py"},
         "pore_water_level": {**NUMBER, "description": "a fixed still-water level for the "
                                                       "hydrostatic pore pressure [m]; default: "
                                                       "the local free surface above each "

@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from . import rheology
-from .pore_pressure import FixedLevelPorePressure, LocalSurfacePorePressure
+from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
+                            LocalSurfacePorePressure)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
 
 
@@ -46,8 +47,9 @@ class GranularPhase:
             self.pore_model = FixedLevelPorePressure(float(prm["pore_water_level"]), pore_weight)
         else:
             d = scene.domain
-            self.pore_model = LocalSurfacePorePressure(d["x_min"], d["x_max"], scene.dx,
-                                                       pore_weight)
+            rule = (BedSurfacePorePressure if prm["pore_pressure"] == "bed_surface"
+                    else LocalSurfacePorePressure)
+            self.pore_model = rule(d["x_min"], d["x_max"], scene.dx, pore_weight)
         self.pore = np.zeros(0)
         self.freeze = bool(prm["freeze_unyielded"])
         self.static_limit = (rheology.submerged_gravity(scene.gravity, self.rho_g, rho_pore)

@@ -40,7 +40,7 @@ import numpy as np
 
 from ..post.depth import depth_profile, first_deeper_than
 from .eos import density_from_pressure
-from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT
+from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT, PHASE_WATER
 from .turbulence import inflow_turbulence
 
 
@@ -189,9 +189,12 @@ class OutflowBuffer:
         if self.tailgate:
             self.tailgate.update(s, model.last_dt)
         kind[(kind == KIND_FLUID) & (x >= self.x_out)] = KIND_OUTFLOW
-        # zero gradient: the buffer moves at the mean velocity of the fluid in the strip of
-        # the same width just upstream, so the outflow follows the interior flow rate
-        strip = (kind == KIND_FLUID) & (x >= self.x_out - self.width)
+        # zero gradient: the buffer moves at the mean velocity of the water in the strip of
+        # the same width just upstream, so the outflow follows the interior flow rate. Water
+        # only, above the outlet's bed: a sand bed at rest in the strip (T21's end sill) held
+        # the buffer still, nothing left the domain and the tailwater rose to 0.12 m
+        strip = ((kind == KIND_FLUID) & (x >= self.x_out - self.width)
+                 & (s.live("phase") == PHASE_WATER) & (s.live("z") > self.bed))
         out = kind == KIND_OUTFLOW
         if np.any(strip) and np.any(out):
             s.live("u")[out] = s.live("u")[strip].mean()

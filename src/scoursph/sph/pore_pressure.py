@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 NO_SURFACE = -1.0e300
+SEDIMENT_PHASE = 1      # state.PHASE_SEDIMENT
 
 
 @njit(cache=True)
@@ -94,6 +95,81 @@ class LocalSurfacePorePressure:
             return
         pore_pressure_below(s.n, s.x, s.z, s.kind, moving_kind, self.surface, self.x0,
                             self.bin_width, self.pore_weight, pore)
+
+
+@njit(cache=True)
+def bed_surface_water_pressure(n, x, z, p, kind, phase, wall_kind, sediment_phase, x0,
+                               bin_width, band, rho_g_w, bed_top, pressure_sum, counts):
+    """Per column: bed_top[b] = highest sediment particle [m] (NO_SURFACE if none), and the
+    water pressure at that level, the mean of p + rho_w g (z - bed_top) over the water
+    particles less than ``band`` above it (pressure_sum / counts) [Pa]. Serial."""
+    nb = bed_top.shape[0]
+    for b in range(nb):
+        bed_top[b] = NO_SURFACE
+        pressure_sum[b] = 0.0
+        counts[b] = 0
+    for i in range(n):
+        if kind[i] != wall_kind and phase[i] == sediment_phase:
+            b = int((x[i] - x0) / bin_width)
+            if 0 <= b < nb and z[i] > bed_top[b]:
+                bed_top[b] = z[i]
+    for i in range(n):
+        if kind[i] == wall_kind or phase[i] == sediment_phase:
+            continue
+        b = int((x[i] - x0) / bin_width)
+        if 0 <= b < nb and bed_top[b] > NO_SURFACE / 2 and bed_top[b] < z[i] < bed_top[b] + band:
+            pressure_sum[b] += p[i] + rho_g_w * (z[i] - bed_top[b])
+            counts[b] += 1
+
+
+def _interpolate_columns(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Fill the columns that are not ``valid`` by linear interpolation (ends held)."""
+    index = np.arange(values.size)
+    return np.interp(index, index[valid], values[valid])
+
+
+class BedSurfacePorePressure(LocalSurfacePorePressure):
+    """Pore water in hydraulic contact with the water on the bed: at the bed surface the pore
+    pressure is the water pressure there, below it hydrostatic,
+
+        p_pore(x, z) = p_w(x, z_bed) + rho_w |g| (z_bed(x) - z)      [Pa],
+
+    with z_bed the highest sediment particle of the column (one particle spacing wide) and
+    p_w(x, z_bed) the mean pressure of the water particles within 2 dx above it, carried
+    hydrostatically to z_bed. This includes what a hydrostatic pore pressure under the free
+    surface misses: the dynamic pressure of a jet on the bed and the non-hydrostatic pressure
+    under a jump (measured in the T21 scene at dx = 12.5 mm, t = 9 s: the water on the bed
+    was 70-180 Pa above rho_w g (eta - z), and the effective pressure of the top bed layer
+    200-555 Pa against a submerged weight of about 60 Pa). Columns without water on the bed
+    take the free-surface rule; columns without sediment are interpolated."""
+
+    def __init__(self, x_min: float, x_max: float, dx: float, pore_weight: float):
+        super().__init__(x_min, x_max, dx, pore_weight)
+        self.band = 2.0 * dx
+        self.bed_top = np.empty(self.tops.size)
+        self.pressure_sum = np.empty(self.tops.size)
+        self.counts = np.zeros(self.tops.size, dtype=np.int64)
+
+    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
+        super().update(s, moving_kind, wall_kind, pore)        # the free-surface rule
+        bed_surface_water_pressure(s.n, s.x, s.z, s.p, s.kind, s.phase, wall_kind,
+                                   SEDIMENT_PHASE, self.x0, self.bin_width, self.band,
+                                   self.pore_weight, self.bed_top, self.pressure_sum,
+                                   self.counts)
+        has_bed = self.bed_top > NO_SURFACE / 2
+        if not np.any(has_bed) or np.isnan(self.surface[0]):
+            return
+        centres = self.x0 + (np.arange(self.tops.size) + 0.5) * self.bin_width
+        bed = _interpolate_columns(self.bed_top, has_bed)
+        wet = self.counts > 0
+        # the free-surface value at the bed where no water particle lies on it
+        free = self.pore_weight * np.maximum(self.surface - bed, 0.0)
+        at_bed = np.where(wet, self.pressure_sum / np.maximum(self.counts, 1), free)
+        n = s.n
+        below = (s.kind[:n] == moving_kind) & (s.phase[:n] == SEDIMENT_PHASE)
+        xs = s.x[:n][below]
+        pore[:n][below] = (np.interp(xs, centres, at_bed)
+                           + self.pore_weight * (np.interp(xs, centres, bed) - s.z[:n][below]))
 
 
 class FixedLevelPorePressure:
