@@ -58,3 +58,11 @@ def test_short_periodic_domain_is_refused():
     # 0.4 mm is 2.4 search cells of 2.2 h (h = 75 um): a cell would be scanned twice
     with pytest.raises(SceneError, match="at least 3 neighbour-search cells"):
         load_scene(SCENES / "poiseuille.yaml", ["domain.x_max=0.0004"])
+
+
+def test_a_dx_coarser_than_a_block_is_refused_before_the_run():
+    """Issue 16: --set resolution.dx=0.5 on the dam break (a 0.1 m wide column) ran 43 steps
+    with no water particle; a block thinner than 2 particles is now a one-line scene error."""
+    with pytest.raises(SceneError, match=r"'fluid.0' is 0.1 m thick: fewer than 2 particles "
+                                         r"across at 'resolution.dx' = 0.5 m"):
+        load_scene(SCENES / "dam_break.yaml", ["resolution.dx=0.5"])

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import jsonschema
+import numpy as np
 import yaml
 
 from ..sph.neighbours import SEARCH_RADIUS_IN_H
@@ -171,7 +172,39 @@ def _apply_override(config: dict, assignment: str) -> None:
         node[last] = value
 
 
+MIN_PARTICLES_ACROSS = 2
+
+
+def block_thickness(block: dict) -> float:
+    """Thickness of a rectangle or polygon [m]: its smaller side, or for a polygon twice its
+    area over its perimeter (the width of a long strip, the diameter of a disc)."""
+    if "rectangle" in block:
+        x0, z0, x1, z1 = block["rectangle"]
+        return min(abs(x1 - x0), abs(z1 - z0))
+    v = shape_vertices(block)
+    following = np.roll(v, -1, axis=0)
+    area = 0.5 * abs(np.sum(v[:, 0] * following[:, 1] - following[:, 0] * v[:, 1]))
+    return 2.0 * area / np.sum(np.hypot(*(following - v).T))
+
+
+def _check_resolved(config: dict) -> None:
+    """Every fluid block and solid wall block at least MIN_PARTICLES_ACROSS particles thick:
+    a coarser dx gives no particle at all or a layer that no kernel gradient resolves."""
+    dx = float(config["resolution"]["dx"])
+    blocks = [("fluid", i, b) for i, b in enumerate(config["fluid"])]
+    blocks += [("walls", i, b) for i, b in enumerate(config["walls"])
+               if "rectangle" in b or "polygon" in b]
+    for key, i, block in blocks:
+        thickness = block_thickness(block)
+        if thickness < MIN_PARTICLES_ACROSS * dx * (1.0 - 1e-9):
+            raise SceneError(
+                f"'{key}.{i}' is {thickness:.4g} m thick: fewer than {MIN_PARTICLES_ACROSS} "
+                f"particles across at 'resolution.dx' = {dx:g} m (use dx <= "
+                f"{thickness / MIN_PARTICLES_ACROSS:.4g} m)")
+
+
 def _check_consistency(config: dict) -> None:
+    _check_resolved(config)
     d = config["domain"]
     for low, high in (("x_min", "x_max"), ("z_min", "z_max")):
         if not d[high] > d[low]:
