@@ -254,10 +254,11 @@ class Model:
             hook(self, s)
         if not (self.lagged_predictor and self.steps_done > 0):
             self.evaluate(s)        # else: stage 1 reuses the last step's rates
-        dt, limit = timestep.stable_time_step(
-            self.h, self.sound_speed, self.numerics["courant"],
-            *timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID))
-        self._check_time_step(s, dt, limit)
+        maxima = timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID)
+        dt, limit = timestep.stable_time_step(self.h, self.sound_speed,
+                                              self.numerics["courant"], *maxima)
+        self._check_time_step(s, dt, limit, self.numerics["courant"] * self.h
+                              / (self.sound_speed + maxima[0]))
         self._advance(s, 0.5 * dt)
         self.evaluate(s)
         self._advance(s, dt)
@@ -268,15 +269,21 @@ class Model:
         self.steps_done += 1
         return dt, limit
 
-    def _check_time_step(self, s: ParticleState, dt: float, limit: str) -> None:
+    def _check_time_step(self, s: ParticleState, dt: float, limit: str,
+                         acoustic_dt: float) -> None:
         """A collapsing step is a failure: raise UnstableRun when dt falls below
-        numerics.dt_collapse_fraction of its running mean, naming the limit and the particle
-        that sets it."""
+        numerics.dt_collapse_fraction of its running mean, or of the acoustic limit (a
+        viscosity or force that makes the run take that many more steps than its sound speed
+        needs), naming the limit and the particle that sets it."""
         if self.running_dt == 0.0:
             self.running_dt = dt
-        if dt < self.numerics["dt_collapse_fraction"] * self.running_dt:
+        fraction = self.numerics["dt_collapse_fraction"]
+        if dt < fraction * self.running_dt:
             raise UnstableRun(timestep.collapse_message(s, dt, limit, self.running_dt,
-                                                        KIND_FLUID))
+                                                        "its running mean", KIND_FLUID))
+        if dt < fraction * acoustic_dt:
+            raise UnstableRun(timestep.collapse_message(s, dt, limit, acoustic_dt,
+                                                        "the acoustic limit", KIND_FLUID))
         self.running_dt += (dt - self.running_dt) / DT_MEMORY_STEPS
 
     def remove_escaped(self, s: ParticleState) -> None:

@@ -39,7 +39,7 @@ def stable_time_step(h, sound_speed, courant, max_speed, max_acceleration, max_v
     return limits[k], LIMIT_NAMES[k]
 
 
-def collapse_message(s, dt, limit, running_dt, moving_kind) -> str:
+def collapse_message(s, dt, limit, reference_dt, reference, moving_kind) -> str:
     """One line naming the limit that collapsed dt and the particle that sets it."""
     n = s.n
     moving = np.flatnonzero(s.kind[:n] == moving_kind)
@@ -47,8 +47,8 @@ def collapse_message(s, dt, limit, running_dt, moving_kind) -> str:
                "force": s.ax[:n] ** 2 + s.az[:n] ** 2}[limit][moving]
     i = moving[int(np.argmax(measure))]
     speed = math.hypot(s.u[i], s.w[i])
-    return (f"time step collapsed: dt = {dt:.3g} s ({limit} limit), {dt / running_dt:.2g} of "
-            f"its running mean {running_dt:.3g} s; set by the particle at x = {s.x[i]:.4f} m, "
+    return (f"time step collapsed: dt = {dt:.3g} s ({limit} limit), {dt / reference_dt:.2g} of "
+            f"{reference} {reference_dt:.3g} s; set by the particle at x = {s.x[i]:.4f} m, "
             f"z = {s.z[i]:.4f} m (nu = {s.nu[i]:.3g} m^2/s, |v| = {speed:.3g} m/s, "
             f"|a| = {math.hypot(s.ax[i], s.az[i]):.3g} m/s^2)")
 
