@@ -60,6 +60,22 @@ def test_dry_run_of_default_profile_plans_every_output(workdir):
     assert jobs["run_sph"] == 2 + len(sweep["points"]) + 2
 
 
+def test_sweep_point_sets_inflow_and_tailwater_by_hand(workdir):
+    """F10_Y25 of the test profile: h1 = 0.048 m, U1 = 1.0 sqrt(9.81 * 0.048) = 0.686207 m/s;
+    h2 = 2.5 h1 = 0.12 m over the lowered bed (-0.084 m), so the water block reaches 0.036 m
+    and moves at q / h2 = 0.274483 m/s; sound-speed scale 1.2 sqrt(2 g (U1^2/2g + h1 + 0.084))
+    = 2.1 m/s."""
+    result = snakemake(workdir, "-n", "-p", "--configfile", "config/test.yaml")
+    assert result.returncode == 0, result.stderr[-2000:]
+    command = next(line for line in result.stdout.splitlines()
+                   if "results/sims/regime_sweep/F10_Y25 " in line and "run_sph" in line)
+    for expected in ("inflow.0.velocity=0.686207", "outflow.0.depth=0.12",
+                     "'fluid.1.rectangle=[0.2,-0.084,1.2,0.036]'",
+                     "'fluid.1.velocity=[0.274483,0.0]'", "sound_speed.velocity_scale=2.1 ",
+                     "--checkpoint-dir results/checkpoints/regime_sweep/F10_Y25 --resume"):
+        assert expected in command, (expected, command)
+
+
 def test_dry_run_of_paper_profile_runs_every_sensitivity_variant(workdir):
     result = snakemake(workdir, "-n", "--configfile", "config/paper.yaml")
     assert result.returncode == 0, result.stderr[-2000:]
