@@ -21,7 +21,8 @@ def run(inputs, outputs, params):
     path = pd.read_csv(inputs["path"], comment="#", index_col="time")
     fig = plot_regime(points, boundary, path, params)
     save_figure(fig, outputs, common.provenance(params, list(inputs.values())), params,
-                "sweep: rigid-bed drop (sill_fixed_bed) with --set inflow / tailwater")
+                "sweep: rigid-bed drop (sill_fixed_bed) with --set inflow / tailwater; "
+                "the paper's laboratory regime data are not bundled: simulation only")
 
 
 def main(argv=None) -> int:
