@@ -15,7 +15,8 @@ def test_run_directory_round_trip(tmp_path):
                        ["output.end_time=0.02", "output.interval=0.01", "output.log_every=10"])
     summary = run_scene(scene, tmp_path, progress=False)
     assert summary.status == "complete"
-    assert {p.name for p in tmp_path.iterdir()} == {"particles.h5", "particles.xdmf", "log.jsonl"}
+    assert {p.name for p in tmp_path.iterdir()} == {"particles.h5", "particles.xdmf", "log.jsonl",
+                                                   "records.h5"}
     assert np.allclose(snapshot_times(tmp_path), [0.0, 0.01, 0.02], atol=2e-4)
     ds = read_snapshot(tmp_path, 0)
     assert ds.x.attrs["units"] == "m" and ds.p.attrs["units"] == "Pa"
