@@ -1,6 +1,6 @@
 # Default profile: every figure and table of the paper on a 2-core machine (coarse dx).
 profile: default
-profile_label: "default profile: T21 at dx = 12 mm"
+profile_label: "default profile: T21 at dx = 12.5 mm"
 reference_dir: data/reference
 measurements_dir: data/measurements
 simulations:
@@ -13,6 +13,7 @@ simulations:
         - output.interval=0.005
   sill_fixed_bed:
     scene: config/scenes/sill_fixed_bed.yaml
+    threads: 1                 # 2 000 particles: 1 and 2 threads take the same time per step
     variants:
       dx10mm:
         - resolution.dx=0.01
@@ -20,31 +21,32 @@ simulations:
   # ---- T21 scour run: main run, resolution pair, sensitivity variants ----
   t21_scour:
     scene: config/scenes/t21_scour.yaml
+    threads: 1                 # 2-5 k particles: the two runs share the two cores instead
     variants:
-      dx12mm:                  # the main run (figures 3-13)
-        - resolution.dx=0.012
+      dx12mm:                  # the main run (figures 3-13): dx = 12.5 mm, 3.8 particles over h_c
+        - resolution.dx=0.0125
         - output.end_time=180.0
-      dx8mm_60s:               # finer resolution, first 60 s (Table 2 reference, sensitivity)
-        - resolution.dx=0.008
+      dx8mm_60s:               # dx = 8.5 mm (1.47x the particles across h_c), first 60 s
+        - resolution.dx=0.0085
         - output.end_time=60.0
       phi35:
-        - resolution.dx=0.012
+        - resolution.dx=0.0125
         - output.end_time=180.0
         - materials.sand.friction_angle=35
       phi45:
-        - resolution.dx=0.012
+        - resolution.dx=0.0125
         - output.end_time=180.0
         - materials.sand.friction_angle=45
       etamax0.1:
-        - resolution.dx=0.012
+        - resolution.dx=0.0125
         - output.end_time=180.0
         - materials.sand.eta_max=0.1
       cohesion0:
-        - resolution.dx=0.012
+        - resolution.dx=0.0125
         - output.end_time=180.0
         - materials.sand.cohesion=0
       cohesion20:
-        - resolution.dx=0.012
+        - resolution.dx=0.0125
         - output.end_time=180.0
         - materials.sand.cohesion=20
   # ---- end of the T21 block ----

@@ -148,3 +148,12 @@ def figure_outputs(name):
 def all_paper_outputs():
     return ([f"results/figures/{name}.{ext}" for name in PAPER_FIGURES for ext in ("png", "pdf")]
             + ["results/tables/table2_willmott.csv", "results/tables/table2_willmott.md"])
+
+
+def run_threads(wildcards):
+    """numba threads of a run_sph job: 1 for a sweep point, else the simulation's threads,
+    else run_threads, else every core."""
+    if wildcards.simulation == SWEEP:
+        return 1
+    return (config["simulations"][wildcards.simulation].get("threads")
+            or config.get("run_threads") or workflow.cores)

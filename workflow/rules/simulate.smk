@@ -19,7 +19,7 @@ rule run_sph:
         "logs/run_sph/{simulation}_{variant}.log",
     benchmark:
         "logs/run_sph/{simulation}_{variant}.benchmark.tsv"
-    threads: lambda wc: 1 if wc.simulation == SWEEP else config.get("run_threads") or workflow.cores
+    threads: run_threads
     resources:
         runtime=lambda wc: 30 if wc.simulation == SWEEP else 240,
         mem_mb=4000,

@@ -33,6 +33,12 @@ properties:
       required: [scene, variants]
       properties:
         scene: {type: string}
+        threads:
+          type: integer
+          minimum: 1
+          description: >-
+            numba threads of each run of this simulation (default run_threads, else all
+            cores); 1 where a run is too small to gain from a second thread
         variants:
           type: object
           additionalProperties: {$ref: "#/$defs/overrides"}
