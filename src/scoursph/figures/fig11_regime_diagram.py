@@ -23,13 +23,15 @@ def plot_regime(points, boundary, path, params: dict):
         ax.plot(valid["Fr1"], valid["depth_ratio"], "-", color="0.6", lw=0.6, zorder=1)
         fig.colorbar(line, ax=ax, label="t [s] (T21 run)")
     froude = np.concatenate([points["Fr1"].dropna().values, valid["Fr1"].values])
+    data_limits = ax.get_ylim()
     if boundary is not None and froude.size:
         span = np.linspace(max(froude.min() * 0.9, 1e-3), froude.max() * 1.1, 100)
         ax.plot(span, boundary["a"] + boundary["b"] * np.log(span), "k--",
                 label=f"boundary h2/h1 = {boundary['a']:.2f} + {boundary['b']:.2f} ln Fr1 "
                       f"(wave jumps {boundary['wave_side']})")
+        ax.set_ylim(data_limits)          # the axes show the points, not the whole line
     else:
-        ax.text(0.02, 0.02, "no boundary: the sweep found one jump type only",
+        ax.text(0.02, 0.02, "no boundary: the sweep found fewer than 2 points of one jump type",
                 transform=ax.transAxes, fontsize=7)
     ax.set(xlabel="Fr1 = U1 / sqrt(g h1) [-] (over the crest)",
            ylabel="h2 / h1 [-] (h2 over the downstream bed)",

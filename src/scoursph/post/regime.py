@@ -26,6 +26,7 @@ from scoursph.post.bed import bed_profile
 from scoursph.post.jump import jump_record
 
 B_JUMP, WAVE_JUMP = "B-jump", "wave jump"
+MIN_POINTS_PER_TYPE = 2     # a single point of one type does not place a boundary
 
 
 def majority_label(labels) -> tuple[str, float]:
@@ -49,7 +50,9 @@ def sweep_point(history: pd.DataFrame, settle_time: float) -> dict:
 
 
 def fit_log_boundary(froude, depth_ratio, is_wave, penalty: float = 1e-3) -> dict | None:
-    """Boundary h2/h1 = a + b ln(Fr1) between the classes; None unless both classes occur.
+    """Boundary h2/h1 = a + b ln(Fr1) between the classes; None unless each class has at
+    least MIN_POINTS_PER_TYPE points (one point of a type lets the line swing anywhere: the
+    default sweep's single B-jump gave h2/h1 = -53 + 43 ln Fr1, negative over most of the plot).
 
     Returns {"a", "b", "wave_side": "above" | "below"} (the side on which wave jumps lie).
     """
@@ -58,7 +61,7 @@ def fit_log_boundary(froude, depth_ratio, is_wave, penalty: float = 1e-3) -> dic
     label = np.asarray(is_wave, dtype=np.float64)
     keep = np.isfinite(x) & np.isfinite(y)
     x, y, label = x[keep], y[keep], label[keep]
-    if label.size < 2 or label.min() == label.max():
+    if min(label.sum(), (1.0 - label).sum()) < MIN_POINTS_PER_TYPE:
         return None
     features = np.column_stack([np.ones_like(x), x, y])
 

@@ -43,3 +43,9 @@ def test_no_boundary_with_one_class_and_a_horizontal_one_by_symmetry():
     fit = fit_log_boundary(froude, ratio, [True] * 3 + [False] * 3)
     assert fit["a"] == pytest.approx(2.0, abs=1e-6) and fit["b"] == pytest.approx(0.0, abs=1e-6)
     assert fit["wave_side"] == "above"
+
+
+def test_a_single_point_of_one_type_places_no_boundary():
+    """One B-jump among wave jumps: any line near it separates them, so none is drawn."""
+    assert fit_log_boundary([0.2, 0.5, 1.0, 1.5], [2.0, 2.0, 2.0, 2.0],
+                            [False, True, True, True]) is None
