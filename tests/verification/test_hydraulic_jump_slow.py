@@ -30,28 +30,24 @@ momentum flux (numerics.wall_pressure = local removes it; not used here). Withou
 tailgate (outlet fixed at the Belanger depth) the jump ran upstream to the inlet in 5 s.
 
 The jump's-frame ratio depends on the toe's drift, which differs between realizations of this
-chaotic flow (round-off differences of 1e-16 grow to 4e-6 m in 3000 steps): after the sweep
-changes of the third session, two more runs of this test gave 0.959 (toe +0.05 m/s; code of
-477794a..8d0a67d) and 0.931 (toe +0.024 m/s, 3cd2233: fails the 5 % bound), with 0.929 and
-0.926 in the fixed frame. On the fourth session's code (blocked wall sweep) this test gave
-0.936 (toe +0.048 m/s; 0.934 fixed): it fails the 5 % bound again.
-Why the realizations differ: a 24 s run of the same scene (CLI, fourth-session code) shows the
-tailgate's proportional-integral loop swinging the water in the domain through 224 -> 189 ->
-236 -> 179 kg/m (outlet depth median 0.111 / 0.140 / 0.100 m over 4-10 / 10-16 / 16-24 s),
-a period of about 12 s, longer than the 6 s this test averages over; the ratio in the jump's
-frame is 0.941 / 0.999 / 0.892 over those windows and 0.950 over 4-24 s (0.921 fixed).
-The fifth session's code (force and geometry sweeps over index lists) gives the same states
-bit for bit, so the same realization: 0.936 / 0.934 again, toe +0.048 m/s; it fails.
-The cause (fifth session): the wall contact force, along the pair, dragged the water on the
-free-slip bed. Loading snapshots of that run into a model and sweeping with and without the
-wall pairs, the walls pushed the water between x = 0.1 and 1.7 m upstream with 7.3 N/m on
-average over t = 4-10 s (6.5 % of rho M1 = 112 N/m): contact force 4.6, wall pressure 2.1,
-viscous 0.24 N/m. That matches the unsteady momentum balance: M fell by 9.3 % of M1 between
-the two sections while the momentum stored between them grew at only 1.7 % of M1. The scene
-now sets numerics.wall_contact = normal (the contact force along the wall normal): a CLI run
-with this test's settings gives 1.002 in the jump's frame and 0.972 in the fixed frame, toe
-at 0.33-0.59 m (median 0.454, +0.037 m/s), tailgate outlet depth median 0.1345 m against
-Belanger's 0.1342 m, stored volume 0.168 -> 0.167 m^2, and the balance closes to 0.6 % of M1.
+chaotic flow (round-off differences of 1e-16 grow to 4e-6 m in 3000 steps): with the radial
+wall contact force, runs of this test gave 0.931-0.959 in the jump's frame (0.926-0.935
+fixed), toe drifting downstream at +0.024 to +0.05 m/s.
+Why realizations differ: a 24 s run of the same scene shows the tailgate's
+proportional-integral loop swinging the water in the domain through 224 -> 189 -> 236 -> 179
+kg/m (outlet depth median 0.111 / 0.140 / 0.100 m over 4-10 / 10-16 / 16-24 s), a period of
+about 12 s, longer than the 6 s this test averages over; the ratio in the jump's frame is
+0.941 / 0.999 / 0.892 over those windows and 0.950 over 4-24 s (0.921 fixed).
+What the radial contact force did: along the pair, it dragged the water on the free-slip bed.
+Loading snapshots into a model and sweeping with and without the wall pairs, the walls pushed
+the water between x = 0.1 and 1.7 m upstream with 7.3 N/m on average over t = 4-10 s (6.5 % of
+rho M1 = 112 N/m): contact force 4.6, wall pressure 2.1, viscous 0.24 N/m. That matches the
+unsteady momentum balance: M fell by 9.3 % of M1 between the two sections while the momentum
+stored between them grew at only 1.7 % of M1. With the contact force along the wall normal
+(numerics.wall_contact = normal, now the default) a CLI run with this test's settings gives
+1.002 in the jump's frame and 0.972 in the fixed frame, toe at 0.33-0.59 m (median 0.454,
++0.037 m/s), tailgate outlet depth median 0.1345 m against Belanger's 0.1342 m, stored volume
+0.168 -> 0.167 m^2, and the balance closes to 0.6 % of M1.
 The bound below is the issue's target.
 
 Marked slow (about 22-37 minutes on 2 cores): ``pytest -m slow -k hydraulic_jump``.
