@@ -77,21 +77,23 @@ class Scene:
                     if "default" in spec}
         return {**defaults, **self.config["materials"][names[0]], "name": names[0]}
 
+    def _water_block_heights(self) -> list:
+        """The z of the vertices of each initial water block [m]."""
+        waters = {n for n, m in self.config["materials"].items() if m["phase"] == "water"}
+        return [shape_vertices(block)[:, 1] for block in self.config["fluid"]
+                if block["material"] in waters]
+
     @property
     def initial_water_level(self) -> float | None:
         """Highest point of the initial water blocks [m]; None for a dry scene."""
-        waters = {n for n, m in self.config["materials"].items() if m["phase"] == "water"}
-        tops = [float(shape_vertices(block)[:, 1].max()) for block in self.config["fluid"]
-                if block["material"] in waters]
-        return max(tops) if tops else None
+        heights = self._water_block_heights()
+        return float(max(h.max() for h in heights)) if heights else None
 
     @property
     def initial_water_depth(self) -> float | None:
         """Height from the lowest to the highest point of the initial water blocks [m]; None
         for a dry scene."""
-        waters = {n for n, m in self.config["materials"].items() if m["phase"] == "water"}
-        heights = [shape_vertices(block)[:, 1] for block in self.config["fluid"]
-                   if block["material"] in waters]
+        heights = self._water_block_heights()
         if not heights:
             return None
         return float(max(h.max() for h in heights) - min(h.min() for h in heights))

@@ -21,8 +21,9 @@ gives p' = (rho_sat - rho_w) g (z_b - z), the submerged weight of the bed above 
 import numpy as np
 from numba import njit
 
+from .state import PHASE_SEDIMENT
+
 NO_SURFACE = -1.0e300
-SEDIMENT_PHASE = 1      # state.PHASE_SEDIMENT
 
 
 @njit(cache=True)
@@ -153,7 +154,7 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
     def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
         super().update(s, moving_kind, wall_kind, pore)        # the free-surface rule
         bed_surface_water_pressure(s.n, s.x, s.z, s.p, s.kind, s.phase, wall_kind,
-                                   SEDIMENT_PHASE, self.x0, self.bin_width, self.band,
+                                   PHASE_SEDIMENT, self.x0, self.bin_width, self.band,
                                    self.pore_weight, self.bed_top, self.pressure_sum,
                                    self.counts)
         has_bed = self.bed_top > NO_SURFACE / 2
@@ -166,7 +167,7 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
         free = self.pore_weight * np.maximum(self.surface - bed, 0.0)
         at_bed = np.where(wet, self.pressure_sum / np.maximum(self.counts, 1), free)
         n = s.n
-        below = (s.kind[:n] == moving_kind) & (s.phase[:n] == SEDIMENT_PHASE)
+        below = (s.kind[:n] == moving_kind) & (s.phase[:n] == PHASE_SEDIMENT)
         xs = s.x[:n][below]
         pore[:n][below] = (np.interp(xs, centres, at_bed)
                            + self.pore_weight * (np.interp(xs, centres, bed) - s.z[:n][below]))

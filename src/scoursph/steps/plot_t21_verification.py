@@ -12,7 +12,6 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..io import run_attributes
 from ..io.records import read_bed_record, read_scour_record
 from ..post.scour_phases import scour_phases
 from ..figures.t21_verification import plot_t21_verification
@@ -38,8 +37,6 @@ def summarise(label: str, scour: pd.DataFrame) -> dict:
 def run(png, csv, run_dirs):
     runs, rows = {}, []
     for run_dir in run_dirs:
-        attrs = run_attributes(Path(run_dir) / "particles.h5") if (
-            Path(run_dir) / "particles.h5").exists() else {}
         label = Path(run_dir).name
         scour, bed = read_scour_record(run_dir), read_bed_record(run_dir)
         runs[label] = (scour, bed)
@@ -47,7 +44,6 @@ def run(png, csv, run_dirs):
     bed = next(iter(runs.values()))[1]
     end = float(bed["time"][-1])
     times = [t for t in (10, 30, 60, 120, 165, 180) if t <= end + 1e-9] or [end]
-    first = Path(run_dirs[0])
     provenance = {"scene": "t21_scour", "config": ", ".join(runs),
                   "note": "measured profile (Ben Meftah & Mossa 2006) not bundled"}
     fig = plot_t21_verification(runs, times, provenance)
