@@ -145,7 +145,12 @@ class Model:
             hook(self, s)
 
     def _hooks(self, name):
-        return [getattr(c, name) for c in self.components if hasattr(c, name)]
+        """The components' bound hooks of one name, in component order (found once per name:
+        looked up at each of the ~10 hook calls of a step, they cost 50 us at 2.5k particles)."""
+        found = self.__dict__.setdefault("_hook_cache", {})
+        if name not in found:
+            found[name] = [getattr(c, name) for c in self.components if hasattr(c, name)]
+        return found[name]
 
     # -- one evaluation of the rates ---------------------------------------------------------
     def find_neighbours(self, s: ParticleState) -> None:

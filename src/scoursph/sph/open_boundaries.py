@@ -37,6 +37,7 @@ toe are logged (``outlet_depth_m``, ``toe_m``): the depth that holds the jump is
 the run, to compare with the sequent depth of the Belanger equation.
 """
 import numpy as np
+from numba import njit
 
 from ..post.depth import depth_profile, first_deeper_than
 from .eos import density_from_pressure
@@ -45,6 +46,84 @@ from .turbulence import inflow_turbulence
 
 
 TOE_FILTER_TIME = 0.1      # [s] low-pass filter of the measured toe position (roller splashes)
+
+
+# -- the per-step passes of the buffers, compiled: each one pass over the particles (as NumPy
+# masks, the buffers' hooks took 0.17 ms of a 3.4 ms step of the T21 scene at 2.5k particles)
+
+@njit(cache=True)
+def move_inflow(n, kind, inflow_kind, x, x_old, fraction_dt, velocity):
+    """x = x_old + fraction_dt U_c for the inflow buffer particles. [m]"""
+    for i in range(n):
+        if kind[i] == inflow_kind:
+            x[i] = x_old[i] + fraction_dt * velocity
+
+
+@njit(cache=True)
+def move_outflow(n, kind, outflow_kind, x, x_old, u, w, z, rho, rho_ref, fraction_dt,
+                 surface, weight, sound_speed):
+    """Outflow buffer particles: x advances with their u, w = 0, and the hydrostatic density
+    of the outlet surface (weight = |g| [m/s^2])."""
+    for i in range(n):
+        if kind[i] == outflow_kind:
+            x[i] = x_old[i] + fraction_dt * u[i]
+            w[i] = 0.0
+            pressure = rho_ref[i] * weight * max(surface - z[i], 0.0)
+            rho[i] = density_from_pressure(pressure, rho_ref[i], sound_speed)
+
+
+@njit(cache=True)
+def inflow_crossings(n, kind, fluid_kind, inflow_kind, x, z, mass, x_in, bed, dz, rows, dx):
+    """One pass of the inflow's end of step: the fluid particles upstream of x_in (backflow)
+    are counted, not changed; the buffer particles past x_in become fluid. Returns (backflow
+    count, entered count, entered mass [kg/m], x of row 0 of the most upstream column [m],
+    x_in if the buffer is empty)."""
+    back = 0
+    entered = 0
+    entered_mass = 0.0
+    upstream = np.inf
+    for i in range(n):
+        if kind[i] == fluid_kind:
+            if x[i] < x_in:
+                back += 1
+        elif kind[i] == inflow_kind:
+            if x[i] >= x_in:
+                kind[i] = fluid_kind
+                entered += 1
+                entered_mass += mass[i]
+            else:
+                row = np.round((z[i] - bed) / dz - 0.5)
+                upstream = min(upstream, x[i] + row / rows * dx)
+    return back, entered, entered_mass, (upstream if upstream < np.inf else x_in)
+
+
+@njit(cache=True)
+def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, phase, x_out,
+                      width, bed):
+    """One pass of the outflow's end of step: fluid past x_out joins the buffer, buffer
+    particles back upstream of x_out rejoin the fluid, and the buffer takes the mean u of the
+    water above the outlet's bed in the strip of the buffer's width upstream of x_out (if
+    there is water there). Returns the number of buffer particles past the buffer's end."""
+    strip_sum = 0.0
+    strip_count = 0
+    for i in range(n):
+        if kind[i] == fluid_kind and x[i] >= x_out:
+            kind[i] = outflow_kind
+        elif (kind[i] == fluid_kind and x[i] >= x_out - width and phase[i] == water_phase
+              and z[i] > bed):
+            strip_sum += u[i]
+            strip_count += 1
+    leaving = 0
+    mean = strip_sum / strip_count if strip_count > 0 else 0.0
+    for i in range(n):
+        if kind[i] == outflow_kind:
+            if strip_count > 0:
+                u[i] = mean
+            if x[i] < x_out:
+                kind[i] = fluid_kind
+            elif x[i] >= x_out + width:
+                leaving += 1
+    return leaving
 
 
 def buffer_columns(h: float, dx: float) -> int:
@@ -112,31 +191,23 @@ class InflowBuffer:
         s.live("eps")[inflow] = self.eps
 
     def advance(self, model, s, fraction_dt):
-        inflow = s.live("kind") == KIND_INFLOW
-        s.live("x")[inflow] = s.live("x_old")[inflow] + fraction_dt * self.velocity
+        move_inflow(s.n, s.kind, KIND_INFLOW, s.x, s.x_old, fraction_dt, self.velocity)
 
     def end_of_step(self, model, s):
-        kind = s.live("kind")
         # water that flows back upstream over x_in leaves the domain through the inlet and
-        # is removed (counted: backflow_mass_kg_per_m); the buffer keeps its imposed state
-        back = (kind == KIND_FLUID) & (s.live("x") < self.x_in)
-        if np.any(back):
-            self.backflow += int(back.sum())
-            self.backflow_mass += float(s.live("mass")[back].sum())
-            s.remove(back)
-            kind = s.live("kind")
-        inflow = kind == KIND_INFLOW
-        entering = inflow & (s.live("x") >= self.x_in)
-        if np.any(entering):
-            kind[entering] = KIND_FLUID
-            self.entered += int(entering.sum())
-            self.entered_mass += float(s.live("mass")[entering].sum())
-        remaining = inflow & ~entering
-        if np.any(remaining):      # row 0 of the most upstream column (undo the shear)
-            row = np.round((s.live("z")[remaining] - self.bed) / self.dz - 0.5)
-            upstream = (s.live("x")[remaining] + self._row_lag(row)).min()
-        else:
-            upstream = self.x_in
+        # is removed (counted: backflow_mass_kg_per_m); the buffer keeps its imposed state.
+        # Buffer particles past x_in enter; row 0 of the most upstream column (the shear
+        # undone) says whether a new column is due
+        back, entered, entered_mass, upstream = inflow_crossings(
+            s.n, s.kind, KIND_FLUID, KIND_INFLOW, s.x, s.z, s.mass, self.x_in, self.bed,
+            self.dz, self.rows, self.dx)
+        if back:
+            backflow = (s.live("kind") == KIND_FLUID) & (s.live("x") < self.x_in)
+            self.backflow += back
+            self.backflow_mass += float(s.live("mass")[backflow].sum())
+            s.remove(backflow)
+        self.entered += entered
+        self.entered_mass += entered_mass
         while upstream - self.dx >= self.x_first - 1e-9 * self.dx:
             upstream -= self.dx
             column = self._column(upstream)
@@ -174,33 +245,19 @@ class OutflowBuffer:
         return self.tailgate.depth if self.tailgate else self.depth
 
     def advance(self, model, s, fraction_dt):
-        out = s.live("kind") == KIND_OUTFLOW
-        if not np.any(out):
-            return
-        s.live("x")[out] = s.live("x_old")[out] + fraction_dt * s.live("u")[out]
-        s.live("w")[out] = 0.0
-        s.live("rho")[out] = hydrostatic_density(s.live("z")[out], self.bed + self.outlet_depth,
-                                                 s.live("rho_ref")[out], self.gravity,
-                                                 self.sound_speed)
+        move_outflow(s.n, s.kind, KIND_OUTFLOW, s.x, s.x_old, s.u, s.w, s.z, s.rho, s.rho_ref,
+                     fraction_dt, self.bed + self.outlet_depth, self.gravity, self.sound_speed)
 
     def end_of_step(self, model, s):
-        kind = s.live("kind")
-        x = s.live("x")
         if self.tailgate:
             self.tailgate.update(s, model.last_dt)
-        kind[(kind == KIND_FLUID) & (x >= self.x_out)] = KIND_OUTFLOW
         # zero gradient: the buffer moves at the mean velocity of the water in the strip of
         # the same width just upstream, so the outflow follows the interior flow rate. Water
         # only, above the outlet's bed: a sand bed at rest in the strip (T21's end sill) held
         # the buffer still, nothing left the domain and the tailwater rose to 0.12 m
-        strip = ((kind == KIND_FLUID) & (x >= self.x_out - self.width)
-                 & (s.live("phase") == PHASE_WATER) & (s.live("z") > self.bed))
-        out = kind == KIND_OUTFLOW
-        if np.any(strip) and np.any(out):
-            s.live("u")[out] = s.live("u")[strip].mean()
-        kind[(kind == KIND_OUTFLOW) & (x < self.x_out)] = KIND_FLUID     # back-flow
-        leaving = (kind == KIND_OUTFLOW) & (x >= self.x_out + self.width)
-        if np.any(leaving):
+        if outflow_crossings(s.n, s.kind, KIND_FLUID, KIND_OUTFLOW, PHASE_WATER, s.x, s.z,
+                             s.u, s.phase, self.x_out, self.width, self.bed):
+            leaving = (s.live("kind") == KIND_OUTFLOW) & (s.live("x") >= self.x_out + self.width)
             self.removed += int(leaving.sum())
             self.removed_mass += float(s.live("mass")[leaving].sum())
             sediment = leaving & (s.live("phase") == PHASE_SEDIMENT)

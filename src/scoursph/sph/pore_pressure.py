@@ -41,18 +41,44 @@ def column_tops(n, x, z, kind, wall_kind, x0, bin_width, tops):
             tops[b] = z[i]
 
 
-def surface_from_tops(tops: np.ndarray, half_spacing: float) -> np.ndarray:
-    """Free surface per column [m] from the column tops: empty columns interpolated from their
-    neighbours, a 3-column running median, plus half a particle spacing. All NaN if empty."""
-    filled = tops > NO_SURFACE / 2
-    if not np.any(filled):
-        return np.full(tops.shape, np.nan)
-    index = np.arange(tops.size)
-    surface = np.interp(index, index[filled], tops[filled])
-    if surface.size >= 3:
-        padded = np.concatenate([surface[:1], surface, surface[-1:]])
-        surface = np.median(np.stack([padded[:-2], padded[1:-1], padded[2:]]), axis=0)
-    return surface + half_spacing
+@njit(inline="always", cache=True)
+def median_of_three(a, b, c):
+    """The middle one of three values (exact: a selection, no arithmetic)."""
+    return max(min(a, b), min(max(a, b), c))
+
+
+@njit(cache=True)
+def interpolate_missing(values, valid, out):
+    """out = values where valid, linearly interpolated from the valid neighbours elsewhere (the
+    ends held), as np.interp over the column index. False if no column is valid."""
+    index = np.arange(values.size).astype(np.float64)
+    where = np.flatnonzero(valid)
+    if where.size == 0:
+        return False
+    out[:] = np.interp(index, index[where], values[where])
+    return True
+
+
+@njit(cache=True)
+def surface_from_tops(tops, half_spacing, surface):
+    """Free surface per column [m] into ``surface``, from the column tops: empty columns
+    interpolated from their neighbours, a 3-column running median (the end columns padded
+    with themselves), plus half a particle spacing. All NaN, and False, if every column is
+    empty."""
+    if not interpolate_missing(tops, tops > NO_SURFACE / 2, surface):
+        surface[:] = np.nan
+        return False
+    nb = surface.size
+    if nb >= 3:
+        previous = surface[0]
+        for b in range(nb):
+            here = surface[b]
+            following = surface[min(b + 1, nb - 1)]
+            surface[b] = median_of_three(previous, here, following)
+            previous = here
+    for b in range(nb):
+        surface[b] += half_spacing
+    return True
 
 
 @njit(cache=True)
@@ -89,13 +115,22 @@ class LocalSurfacePorePressure:
         self.surface = np.full(self.tops.size, np.nan)
 
     def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
-        column_tops(s.n, s.x, s.z, s.kind, wall_kind, self.x0, self.bin_width, self.tops)
-        self.surface = surface_from_tops(self.tops, self.half_spacing)
-        if np.isnan(self.surface[0]):
+        if not free_surface_pore_pressure(s.n, s.x, s.z, s.kind, moving_kind, wall_kind,
+                                          self.x0, self.bin_width, self.half_spacing,
+                                          self.pore_weight, self.tops, self.surface, pore):
             pore[:s.n] = 0.0
-            return
-        pore_pressure_below(s.n, s.x, s.z, s.kind, moving_kind, self.surface, self.x0,
-                            self.bin_width, self.pore_weight, pore)
+
+
+@njit(cache=True)
+def free_surface_pore_pressure(n, x, z, kind, moving_kind, wall_kind, x0, bin_width,
+                               half_spacing, pore_weight, tops, surface, pore):
+    """The free-surface rule in one compiled call: column tops, surface, pore pressure below
+    it [Pa]. False (pore unset) if no column holds a particle."""
+    column_tops(n, x, z, kind, wall_kind, x0, bin_width, tops)
+    if not surface_from_tops(tops, half_spacing, surface):
+        return False
+    pore_pressure_below(n, x, z, kind, moving_kind, surface, x0, bin_width, pore_weight, pore)
+    return True
 
 
 @njit(cache=True)
@@ -123,10 +158,30 @@ def bed_surface_water_pressure(n, x, z, p, kind, phase, wall_kind, sediment_phas
             counts[b] += 1
 
 
-def _interpolate_columns(values: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Fill the columns that are not ``valid`` by linear interpolation (ends held)."""
-    index = np.arange(values.size)
-    return np.interp(index, index[valid], values[valid])
+@njit(cache=True)
+def pore_pressure_below_bed(n, x, z, kind, phase, moving_kind, sediment_phase, surface, x0,
+                            bin_width, pore_weight, bed_top, pressure_sum, counts, bed,
+                            at_bed, pore):
+    """The bed-surface rule for the sediment particles (``BedSurfacePorePressure``), given the
+    free surface and the columns' bed tops and water pressures: pore = p_w(z_bed) + rho_w |g|
+    (z_bed - z) [Pa], both interpolated in x between column centres. bed and at_bed are work
+    arrays (one per column)."""
+    nb = bed_top.size
+    if not interpolate_missing(bed_top, bed_top > NO_SURFACE / 2, bed):
+        return
+    for b in range(nb):
+        if counts[b] > 0:
+            at_bed[b] = pressure_sum[b] / counts[b]
+        else:    # the free-surface value at the bed where no water particle lies on it
+            at_bed[b] = pore_weight * max(surface[b] - bed[b], 0.0)
+    centres = x0 + (np.arange(nb) + 0.5) * bin_width
+    below = np.flatnonzero((kind[:n] == moving_kind) & (phase[:n] == sediment_phase))
+    xs = x[below]
+    water_pressure = np.interp(xs, centres, at_bed)
+    bed_level = np.interp(xs, centres, bed)
+    for t in range(below.size):
+        i = below[t]
+        pore[i] = water_pressure[t] + pore_weight * (bed_level[t] - z[i])
 
 
 class BedSurfacePorePressure(LocalSurfacePorePressure):
@@ -150,6 +205,8 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
         self.bed_top = np.empty(self.tops.size)
         self.pressure_sum = np.empty(self.tops.size)
         self.counts = np.zeros(self.tops.size, dtype=np.int64)
+        self.bed = np.empty(self.tops.size)
+        self.at_bed = np.empty(self.tops.size)
 
     def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
         super().update(s, moving_kind, wall_kind, pore)        # the free-surface rule
@@ -157,20 +214,12 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
                                    PHASE_SEDIMENT, self.x0, self.bin_width, self.band,
                                    self.pore_weight, self.bed_top, self.pressure_sum,
                                    self.counts)
-        has_bed = self.bed_top > NO_SURFACE / 2
-        if not np.any(has_bed) or np.isnan(self.surface[0]):
+        if np.isnan(self.surface[0]):
             return
-        centres = self.x0 + (np.arange(self.tops.size) + 0.5) * self.bin_width
-        bed = _interpolate_columns(self.bed_top, has_bed)
-        wet = self.counts > 0
-        # the free-surface value at the bed where no water particle lies on it
-        free = self.pore_weight * np.maximum(self.surface - bed, 0.0)
-        at_bed = np.where(wet, self.pressure_sum / np.maximum(self.counts, 1), free)
-        n = s.n
-        below = (s.kind[:n] == moving_kind) & (s.phase[:n] == PHASE_SEDIMENT)
-        xs = s.x[:n][below]
-        pore[:n][below] = (np.interp(xs, centres, at_bed)
-                           + self.pore_weight * (np.interp(xs, centres, bed) - s.z[:n][below]))
+        pore_pressure_below_bed(s.n, s.x, s.z, s.kind, s.phase, moving_kind, PHASE_SEDIMENT,
+                                self.surface, self.x0, self.bin_width, self.pore_weight,
+                                self.bed_top, self.pressure_sum, self.counts, self.bed,
+                                self.at_bed, pore)
 
 
 class FixedLevelPorePressure:
