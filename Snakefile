@@ -14,6 +14,8 @@ validate(config, "workflow/schemas/config.schema.yaml")
 wildcard_constraints:
     simulation="[^/]+",
     variant="[^/]+",
+    study="[^/]+",
+    case="[^/]+",
 
 
 include: "workflow/rules/common.smk"
@@ -21,6 +23,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/diagnostics.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/tables.smk"
+include: "workflow/rules/studies.smk"
 
 
 rule all:
@@ -28,3 +31,4 @@ rule all:
         "results/figures/dam_break_validation.png",
         "results/figures/sill_flow_field.png",
         all_paper_outputs(),
+        STUDY_OUTPUTS,

@@ -11,8 +11,9 @@ window. The window is a fixed simulated time (--window-s), not a step count: a s
 from rest times a list that is rarely rebuilt. Thread count: NUMBA_NUM_THREADS, set by the
 parent. Prints one JSON line: particles, steps, wall_s, simulated_s, rebuilds_per_step and,
 with --profile, compiled_s (the time inside numba-compiled functions of scoursph, from
-cProfile over a second window of the same length); python_share = 1 - compiled_s / wall_s
-counts everything else (interpreter, NumPy calls from Python) as Python time.
+cProfile over a second window of the same length) and profiled_wall_s (that window's wall
+time); 1 - compiled_s / profiled_wall_s counts everything else (interpreter, NumPy calls from
+Python, the profiler's own overhead) as Python time: an upper bound.
 --save-after N FILE writes the live arrays after N steps from the loaded state (the
 round-off comparison of two code versions).
 """
@@ -109,7 +110,7 @@ def main():
         keys = compiled_code_keys()
         compiled = sum(entry[2] for key, entry in pstats.Stats(profile).stats.items()
                        if key in keys)
-        # per step, scaled to the unprofiled step time (the profiler slows the Python side)
+        # scaled to the steps of the timed window
         result["compiled_s"] = compiled / profiled_steps * steps
         result["profiled_wall_s"] = profiled_wall / profiled_steps * steps
     print(json.dumps(result))

@@ -12,7 +12,7 @@ numba starts) over a window of fixed simulated time from that state, alternating
 counts and, with --baseline-src, the code of another source tree (its ``src`` directory put
 first on PYTHONPATH, e.g. a ``git worktree`` of an older commit) over --rounds rounds; the
 CSV holds medians over rounds. --profile adds the share of a step spent outside compiled
-code (cProfile; see ``_scene_steps.py``).
+code (cProfile over a second window; an upper bound, see ``_scene_steps.py``).
 
 Writes benchmarks/results/scene_throughput.csv and scene_throughput.png (particle-steps/s
 against particle count, every scene and thread count; with a baseline, its points too).
@@ -121,8 +121,9 @@ def main():
                              threads=threads, code=code,
                              steps_per_s=r["steps"] / r["wall_s"],
                              particle_steps_per_s=r["particles"] * r["steps"] / r["wall_s"])
-                    if args.profile:
-                        r["python_share"] = 1.0 - r["compiled_s"] / r["wall_s"]
+                    if args.profile:   # both from the profiled window: an upper bound,
+                        # the profiler's own overhead lands on the Python side
+                        r["python_share"] = 1.0 - r["compiled_s"] / r["profiled_wall_s"]
                     print(f"round {round_ + 1}, {case}, {code}, {threads} thread(s): "
                           f"{r['particles']} particles, {r['steps_per_s']:.1f} steps/s, "
                           f"{r['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s, "

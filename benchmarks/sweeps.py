@@ -12,13 +12,12 @@ in the rows of the non-wall particles (``pair_sweeps`` of the component; its per
 hooks get no pair rate). Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
 import argparse
-import statistics
-import time
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from scoursph.post.model_cost import median_s
 from scoursph.run import prepare
 from scoursph.scene import load_scene
 from scoursph.sph import eos, walls
@@ -29,13 +28,7 @@ SCENES = HERE.parent / "config" / "scenes"
 
 
 def median_ms(function, calls):
-    function()
-    times = []
-    for _ in range(calls):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return 1e3 * statistics.median(times)
+    return 1e3 * median_s(function, calls)
 
 
 def main():

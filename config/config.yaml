@@ -65,6 +65,41 @@ t21:
   z_s_m: 0.084                 # Table 1, equilibrium scour depth (point value)
   h_s_m: 0.14                  # Table 1, flow depth over the deepest point (point value)
   jump: {x_range: [0.0, 0.5], x1: -0.025, z_bottom1: 0.0, x2: 0.3}
+studies:                       # issue 16: speed against accuracy, stability, model cost
+  column_width_m: 0.1          # the dam break's a (config/scenes/dam_break.yaml)
+  far_wall_sensor: {x_wall_m: 0.8, z_from_m: 0.0, z_to_m: 0.03}   # pressure sensor [m]
+  speed_accuracy:
+    scene: config/scenes/dam_break.yaml
+    common: [output.end_time=0.18, output.interval=0.005]   # T = 2.5
+    resolutions: [10, 20, 40, 80]      # a/dx of the paper's method
+    variants_at: 40                    # a/dx of the method variants
+    variants:
+      - {name: no_renormalization, overrides: [numerics.renormalization=false]}
+      - {name: no_density_diffusion, overrides: [numerics.density_diffusion=0.0]}
+      - {name: xsph_0, overrides: [numerics.xsph=0.0]}
+      - {name: xsph_0.1, overrides: [numerics.xsph=0.1]}
+      - {name: h_over_dx_1.3, overrides: [resolution.h_over_dx=1.3]}
+      - {name: h_over_dx_2.0, overrides: [resolution.h_over_dx=2.0]}
+      - {name: one_evaluation, overrides: [numerics.integrator=lagged_predictor]}
+    t21_variants: [dx12mm, dx8mm_60s]  # T21 runs of simulations.t21_scour
+    t21_reference: dx8mm_60s           # the finest of them
+  stability:
+    scene: config/scenes/dam_break.yaml
+    a_over_dx: 20
+    common: [output.end_time=0.5, output.interval=0.002]   # T = 7: the surge hits the far wall at T ~ 5.7
+    courant: [0.1, 0.25, 0.5]          # the scene schema refuses more than 0.5
+    sound_speed_ratio: [5, 10, 20, 40] # c0 / U_max
+    at: {courant: 0.25, sound_speed_ratio: 10}   # the one-setting variations below
+    density_diffusion: [0.0, 0.05, 0.2]          # the grid's own is below
+    grid_density_diffusion: 0.1                  # config/scenes/dam_break.yaml
+    h_over_dx: [1.3, 2.0]                        # 1.5 is the grid's own
+  model_cost:
+    calls: 20
+    scenes:
+      - {name: hydrostatic, scene: config/scenes/hydrostatic.yaml}
+      - {name: dam_break, scene: config/scenes/dam_break.yaml, overrides: [resolution.dx=0.0025]}
+      - {name: sill_fixed_bed, scene: config/scenes/sill_fixed_bed.yaml, overrides: [resolution.dx=0.01]}
+      - {name: t21_scour, scene: config/scenes/t21_scour.yaml, overrides: [resolution.dx=0.0125]}
 grid:
   spacing_over_dx: 1.0         # grid node spacing / particle spacing
   method: shepard

@@ -63,6 +63,8 @@ t21:
   z_s_m: 0.084                 # Table 1, equilibrium scour depth (point value)
   h_s_m: 0.14                  # Table 1, flow depth over the deepest point (point value)
   jump: {x_range: [0.0, 0.5], x1: -0.025, z_bottom1: 0.0, x2: 0.3}
+studies:                       # merged into config/config.yaml's: the T21 pair of this profile
+  speed_accuracy: {t21_variants: [dx3mm, dx2mm], t21_reference: dx2mm}
 grid:
   spacing_over_dx: 2.5         # grid node spacing / particle spacing (5 mm)
   method: shepard

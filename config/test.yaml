@@ -50,6 +50,33 @@ t21:
   z_s_m: 0.084
   h_s_m: 0.14
   jump: {x_range: [0.0, 0.5], x1: -0.025, z_bottom1: 0.0, x2: 0.3}
+studies:
+  column_width_m: 0.1
+  far_wall_sensor: {x_wall_m: 0.8, z_from_m: 0.0, z_to_m: 0.03}
+  speed_accuracy:
+    scene: config/scenes/dam_break.yaml
+    common: [output.end_time=0.18, output.interval=0.01]
+    resolutions: [10, 20]
+    variants_at: 10
+    variants:
+      - {name: no_density_diffusion, overrides: [numerics.density_diffusion=0.0]}
+    t21_variants: [smoke, smoke_fine]
+    t21_reference: smoke_fine
+  stability:
+    scene: config/scenes/dam_break.yaml
+    a_over_dx: 10
+    common: [output.end_time=0.5, output.interval=0.004]
+    courant: [0.25, 0.5]
+    sound_speed_ratio: [5, 10]
+    at: {courant: 0.25, sound_speed_ratio: 10}
+    density_diffusion: [0.0]
+    grid_density_diffusion: 0.1
+    h_over_dx: []
+  model_cost:
+    calls: 3
+    scenes:
+      - {name: hydrostatic, scene: config/scenes/hydrostatic.yaml}
+      - {name: t21_scour, scene: config/scenes/t21_scour.yaml, overrides: [resolution.dx=0.02]}
 grid:
   spacing_over_dx: 1.0
   method: shepard

@@ -62,6 +62,19 @@ def front_errors(series, name):
     return relative_errors(series["T"], series["Z"], data["T"], data["Z"])
 
 
+def test_surge_front_against_interfoam(series_40):
+    """An independent numerical reference (data/reference/interfoam_dam_break_front.csv:
+    OpenFOAM interFoam, VOF, the same geometry, slip walls, a/40): a different method entirely,
+    so the gap to it is the solver's own error, not the experiments' release. Bound 3 % RMS
+    over T 0.5-2.5 (issue 16; an independent bound, not a fit; measured 1.8 %)."""
+    foam = reference("interfoam_dam_break_front.csv")
+    foam = foam[(foam["T"] >= 0.5) & (foam["T"] <= 2.5)]
+    errors = relative_errors(series_40["T"], series_40["Z"], foam["T"], foam["Z_slip_a40"])
+    rms = float(np.sqrt(np.mean(errors**2)))
+    print(f"front against interFoam a/40: RMS {rms:.4f}, max {np.abs(errors).max():.4f}")
+    assert rms <= 0.03
+
+
 @pytest.mark.parametrize("name", ["martin_moyce_1952_surge_front_table2.csv",
                                   "koshizuka_oka_1996_surge_front.csv"])
 def test_surge_front_against_experiments(series_40, name, verification_dir):

@@ -3,7 +3,7 @@ description: scoursph pipeline configuration (config/*.yaml)
 type: object
 additionalProperties: false
 required: [profile, profile_label, reference_dir, measurements_dir, simulations, t21, grid,
-           regime_sweep, figures]
+           regime_sweep, figures, studies]
 $defs:
   overrides:
     type: array
@@ -75,6 +75,21 @@ properties:
       z_s_m: {type: number, exclusiveMinimum: 0}
       h_s_m: {type: number, exclusiveMinimum: 0}
       jump: {$ref: "#/$defs/jump_stations"}
+  studies:
+    type: object
+    description: "the three studies (workflow/rules/studies.smk): speed_accuracy, stability, model_cost"
+    required: [column_width_m, far_wall_sensor, speed_accuracy, stability, model_cost]
+    properties:
+      column_width_m: {type: number, exclusiveMinimum: 0}
+      speed_accuracy:
+        type: object
+        required: [scene, common, resolutions, variants_at, variants, t21_variants, t21_reference]
+      stability:
+        type: object
+        required: [scene, a_over_dx, common, courant, sound_speed_ratio, at]
+      model_cost:
+        type: object
+        required: [scenes]
   grid:
     type: object
     additionalProperties: false

@@ -1,0 +1,84 @@
+"""Where a run fails: its density error, the pressure noise at a wall, and its class.
+
+A run of a stability study is one of
+- ``failed``: the solver stopped it (``UnstableRun``: non-finite values, runaway density, a
+  particle inside a wall, a collapsing time step);
+- ``inaccurate``: it ran to the end, but its density error exceeds DENSITY_LIMIT or its
+  front is more than FRONT_LIMIT off the independent reference (``dam_break_accuracy``);
+- ``stable``: neither.
+
+Density error: the 99th percentile over the fluid of |rho / rho_0 - 1|, the largest over the
+snapshots (a percentile, so that one splash particle does not decide). The weakly
+compressible method allows about Mach^2 = 1 % by design at c0 = 10 U_max.
+
+Wall-pressure noise: a pressure sensor on a wall (the mean pressure of the wall particles in
+a band of the wall, ``sensor_series``), and after the first impact (the sensor above
+IMPACT_FRACTION of rho g H) the RMS of its departure from its centred running mean over
+NOISE_WINDOW_S, in units of rho g H: the ringing of the weakly compressible pressure (the
+water-hammer amplitude rho c U at the impact; period about 4 L / c, 0.02 s for L = 0.1 m at
+c = 20 m/s) that a mean over a longer window does not follow. (A running median would: of
+five samples of a ringing of period two it takes the majority sign.)
+"""
+import numpy as np
+import pandas as pd
+
+from ..io import read_snapshot, snapshot_count
+
+FLUID, WALL = 0, 1
+DENSITY_LIMIT = 0.01
+FRONT_LIMIT = 0.10
+IMPACT_FRACTION = 0.05
+NOISE_WINDOW_S = 0.05    # [s]
+
+
+def density_error(run, rho_ref: float) -> float:
+    """Largest over the snapshots of the 99th percentile of |rho / rho_ref - 1| [-]."""
+    worst = 0.0
+    for k in range(snapshot_count(run)):
+        ds = read_snapshot(run, k)
+        fluid = ds.kind.values == FLUID
+        if np.any(fluid):
+            worst = max(worst, float(np.percentile(np.abs(ds.rho.values[fluid] / rho_ref - 1.0),
+                                                   99.0)))
+    return worst
+
+
+def sensor_series(run, x_wall: float, z_from: float, z_to: float) -> pd.DataFrame:
+    """t [s] and p [Pa]: the mean pressure of the wall particles of the wall face at x_wall
+    (within one particle spacing of it, the inner layer) with z_from <= z <= z_to."""
+    rows = []
+    for k in range(snapshot_count(run)):
+        ds = read_snapshot(run, k)
+        x, z = ds.x.values, ds.z.values
+        sensor = ((ds.kind.values == WALL) & (np.abs(x - x_wall) < ds.attrs["dx"])
+                  & (z >= z_from) & (z <= z_to))
+        p = float(ds.p.values[sensor].mean()) if np.any(sensor) else float("nan")
+        rows.append({"t_s": ds.attrs["time"], "p_Pa": p})
+    return pd.DataFrame(rows)
+
+
+def pressure_noise(series: pd.DataFrame, pressure_scale: float) -> tuple[float, float]:
+    """(impact time [s], RMS departure from the running mean after it / pressure_scale) of a
+    sensor series; (NaN, NaN) if the sensor is never hit."""
+    p = series["p_Pa"].to_numpy()
+    hit = np.flatnonzero(p > IMPACT_FRACTION * pressure_scale)
+    if hit.size == 0:
+        return float("nan"), float("nan")
+    first = int(hit[0])
+    after = pd.Series(p[first:])
+    interval = float(np.median(np.diff(series["t_s"].to_numpy())))
+    window = max(3, int(round(NOISE_WINDOW_S / interval)))
+    if after.size < window:
+        return float(series["t_s"].iloc[first]), float("nan")
+    mean = after.rolling(window, center=True, min_periods=1).mean()
+    noise = float(np.sqrt(np.mean((after - mean) ** 2))) / pressure_scale
+    return float(series["t_s"].iloc[first]), noise
+
+
+def classify(status: str, density: float, front_error: float) -> str:
+    """'failed', 'inaccurate' or 'stable' (module docstring)."""
+    if status != "complete":
+        return "failed"
+    if density > DENSITY_LIMIT or not np.isfinite(front_error) or front_error > FRONT_LIMIT:
+        return "inaccurate"
+    return "stable"

@@ -1,0 +1,43 @@
+"""Rule make_study_stability: the stability map of the dam break over the Courant number and
+c0 / U_max, and the far-wall pressure noise against c0 / U_max and the density diffusion.
+
+    python -m scoursph.steps.make_study_stability --in cases="A.json ..." --out csv=...
+           --out png=... --params JSON
+
+params: cases {case: {study_axis ("grid" or the name of the one setting varied), courant,
+sound_speed_ratio, value}}, noise_courant (the Courant number of the noise curve), style.
+Each case is one run_study_case JSON: its class (``post.stability``), the time of a failure,
+the density error, the front error against interFoam and the wall-pressure noise.
+"""
+import json
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from ..figures.studies import plot_stability
+from . import common
+
+
+def run(inputs, outputs, params):
+    paths = common.split_paths(inputs["cases"])
+    rows = []
+    for path in paths:
+        result = json.loads(Path(path).read_text())
+        result.pop("provenance", None)
+        case = Path(path).stem
+        rows.append({"case": case, **params["cases"][case],
+                     **{k: v for k, v in result.items() if k != "overrides"}})
+    table = pd.DataFrame(rows)
+    prov = common.provenance(params, paths)
+    common.write_csv(table, outputs["csv"], prov, index=False)
+    plot_stability(table, outputs, prov, params)
+    return table
+
+
+def main(argv=None) -> int:
+    return common.main(run, argv, __doc__.splitlines()[0])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
