@@ -157,3 +157,64 @@ def run_threads(wildcards):
         return 1
     return (config["simulations"][wildcards.simulation].get("threads")
             or config.get("run_threads") or workflow.cores)
+
+
+# ---- the studies (workflow/rules/studies.smk) ----
+STUDIES = config["studies"]
+
+
+def dam_break_dx(a_over_dx):
+    return f"resolution.dx={STUDIES['column_width_m'] / a_over_dx:.6g}"
+
+
+def speed_accuracy_cases():
+    """{case: (overrides, meta)}: the paper's method at each a/dx, each variant at one a/dx."""
+    spec = STUDIES["speed_accuracy"]
+    cases = {f"paper_a{n}": ([*spec["common"], dam_break_dx(n)],
+                             {"variant": "paper", "a_over_dx": n})
+             for n in spec["resolutions"]}
+    n = spec["variants_at"]
+    for variant in spec["variants"]:
+        cases[f"{variant['name']}_a{n}"] = ([*spec["common"], dam_break_dx(n),
+                                             *variant["overrides"]],
+                                            {"variant": variant["name"], "a_over_dx": n})
+    return cases
+
+
+def stability_cases():
+    """{case: (overrides, meta)}: the grid of Courant number x c0/U_max, then one setting at a
+    time (density diffusion, h/dx) at the point ``at`` of the grid."""
+    spec = STUDIES["stability"]
+    base = [*spec["common"], dam_break_dx(spec["a_over_dx"])]
+
+    def setting(courant, ratio):
+        return [f"numerics.courant={courant}", f"sound_speed.mach={1.0 / ratio:.6g}"]
+
+    cases = {}
+    for courant in spec["courant"]:
+        for ratio in spec["sound_speed_ratio"]:
+            cases[f"cfl{courant}_c{ratio}"] = (
+                [*base, *setting(courant, ratio)],
+                {"study_axis": "grid", "courant": courant, "sound_speed_ratio": ratio,
+                 "value": float("nan")})
+    at = spec["at"]
+    for key, override in (("density_diffusion", "numerics.density_diffusion"),
+                          ("h_over_dx", "resolution.h_over_dx")):
+        for value in spec.get(key, []):
+            cases[f"{key}{value}"] = (
+                [*base, *setting(at["courant"], at["sound_speed_ratio"]), f"{override}={value}"],
+                {"study_axis": key, "courant": at["courant"],
+                 "sound_speed_ratio": at["sound_speed_ratio"], "value": value})
+    return cases
+
+
+STUDY_CASES = {"speed_accuracy": speed_accuracy_cases(), "stability": stability_cases()}
+CASE_PARAMS = {"column_width_m": STUDIES["column_width_m"], "reference_dir": config["reference_dir"],
+               "rho_ref_kg_m3": 1000.0, "sensor": STUDIES["far_wall_sensor"]}
+
+
+def study_case_files(study):
+    return [f"results/studies/{study}/{case}.json" for case in STUDY_CASES[study]]
+T21_STUDY = STUDIES["speed_accuracy"]
+STUDY_OUTPUTS = ["results/figures/study_speed_accuracy.png",
+                 "results/figures/study_stability.png", "results/figures/model_cost.png"]

@@ -28,7 +28,7 @@ def plot_speed_accuracy(dam, t21, outputs, prov, params):
                  "dam break vs interFoam (T 0.5-2.5)")
     _speed_panel(axes[0, 1], dam, "front_rms_martin_moyce",
                  "dam break vs Martin & Moyce (T <= 2.5)")
-    axes[0, 1].legend(fontsize=6)
+    axes[0, 1].legend(fontsize=6, loc="lower right")
     note = "PySPH is not on this chart: its rule is not part of the pipeline"
     if len(t21):
         ax = axes[0, 2]
@@ -40,8 +40,8 @@ def plot_speed_accuracy(dam, t21, outputs, prov, params):
                         fontsize=6, xytext=(3, 3), textcoords="offset points")
         ref = t21[t21["is_reference"]].iloc[0]
         ax.set(xscale="log", xlabel="wall time [s]", ylabel="RMS difference [mm]")
-        ax.set_title(f"T21 vs finest run (dx {1e3 * ref['dx_m']:g} mm, "
-                     f"{ref['wall_time_s']:.0f} s)", fontsize=8)
+        ax.set_title(f"T21 vs the dx {1e3 * ref['dx_m']:g} mm run "
+                     f"({ref['wall_time_s']:.0f} s)", fontsize=8)
         ax.legend(fontsize=6)
     save_figure(fig, outputs, prov, params, note)
 
@@ -86,17 +86,39 @@ def plot_stability(table, outputs, prov, params):
     save_figure(fig, outputs, prov, params)
 
 
+# the parts of a step, for the bar chart (the CSV keeps every sweep and hook)
+COST_GROUPS = (("neighbour list", ("neighbour list",)),
+               ("walls, equation of state", ("walls", "equation of state")),
+               ("geometry (renormalization, grad v)", ("geometry",)),
+               ("forces (continuity, momentum, XSPH)", ("forces",)),
+               ("k-epsilon", ("KEpsilonTurbulence",)),
+               ("granular phase", ("GranularPhase",)),
+               ("inflow and outflow buffers", ("InflowBuffer", "OutflowBuffer")))
+
+
+def cost_group(sweep: str) -> str:
+    for group, prefixes in COST_GROUPS:
+        if sweep.startswith(prefixes):
+            return group
+    return "other"
+
+
 def plot_model_cost(table, outputs, prov, params):
+    table = table[table["built"].fillna(False).astype(bool)].assign(
+        group=lambda d: d["sweep"].map(cost_group))
     scenes = list(dict.fromkeys(table["scene"]))
     fig, axes = figure(params, 1, 1, height_in=3.8)
     ax = axes[0, 0]
     bottom = np.zeros(len(scenes))
-    for sweep in dict.fromkeys(table["sweep"]):
-        values = np.array([table[(table["scene"] == s) & (table["sweep"] == sweep)]
+    for group, _ in COST_GROUPS:
+        values = np.array([table[(table["scene"] == s) & (table["group"] == group)]
                            ["ns_per_particle_step"].sum() for s in scenes])
-        ax.bar(scenes, values, bottom=bottom, label=sweep)
-        bottom += values
-    ax.set(ylabel="ns per particle-step")
+        if values.any():
+            ax.bar(scenes, values, bottom=bottom, label=group, width=0.6)
+            bottom += values
+    steps = [table[table["scene"] == s]["ns_per_particle_step_of_step"].iloc[0] for s in scenes]
+    ax.plot(scenes, steps, "k_", ms=30, mew=2, label="whole step (measured)")
+    ax.set(ylabel="ns per particle-step (one thread)")
     ax.set_title("what each scene runs, and what it costs", fontsize=8)
-    ax.legend(fontsize=6, ncol=2)
+    ax.legend(fontsize=6, loc="center left", bbox_to_anchor=(1.01, 0.5))
     save_figure(fig, outputs, prov, params)

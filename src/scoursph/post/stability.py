@@ -8,8 +8,11 @@ A run of a stability study is one of
 - ``stable``: neither.
 
 Density error: the 99th percentile over the fluid of |rho / rho_0 - 1|, the largest over the
-snapshots (a percentile, so that one splash particle does not decide). The weakly
-compressible method allows about Mach^2 = 1 % by design at c0 = 10 U_max.
+snapshots up to a time (a percentile, so that one splash particle does not decide). The
+weakly compressible method allows about Mach^2 = 1 % by design at c0 = 10 U_max while the
+water flows; an impact is different: its water hammer compresses by U / c0 (10 % at
+c0 = 10 U_max), so the class uses the density error of the flow before any impact (the
+dam break's collapse, T <= 2.5), and the whole run's is reported beside it.
 
 Wall-pressure noise: a pressure sensor on a wall (the mean pressure of the wall particles in
 a band of the wall, ``sensor_series``), and after the first impact (the sensor above
@@ -31,11 +34,14 @@ IMPACT_FRACTION = 0.05
 NOISE_WINDOW_S = 0.05    # [s]
 
 
-def density_error(run, rho_ref: float) -> float:
-    """Largest over the snapshots of the 99th percentile of |rho / rho_ref - 1| [-]."""
+def density_error(run, rho_ref: float, until_s: float = float("inf")) -> float:
+    """Largest over the snapshots up to until_s [s] of the 99th percentile of
+    |rho / rho_ref - 1| [-]."""
     worst = 0.0
     for k in range(snapshot_count(run)):
         ds = read_snapshot(run, k)
+        if ds.attrs["time"] > until_s:
+            break
         fluid = ds.kind.values == FLUID
         if np.any(fluid):
             worst = max(worst, float(np.percentile(np.abs(ds.rho.values[fluid] / rho_ref - 1.0),

@@ -36,10 +36,14 @@ def term_rows(study: pd.DataFrame) -> pd.DataFrame:
             b = base.iloc[0]
             saved = 1.0 - r["wall_time_s"] / b["wall_time_s"]
             change = 100 * (r["front_rms_interfoam"] - b["front_rms_interfoam"])
+            if r["status"] != "complete":
+                note = f"needed: without it the run fails ({r['status']})"
+            elif change <= 0.1:     # 0.1 percentage points: below the resolution's own scatter
+                note = "costs more than it changes (the front error does not rise)"
+            else:
+                note = "worth its cost: dropping it raises the front error"
             rows.append({"scene": f"dam_break a/{r['a_over_dx']:g}", "sweep": f"drop {term}",
-                         "time_saved": saved, "front_error_change_pp": change,
-                         "note": ("costs more than it changes" if change <= 0.1 else
-                                  "worth its cost: dropping it raises the error")})
+                         "time_saved": saved, "front_error_change_pp": change, "note": note})
     return pd.DataFrame(rows)
 
 
@@ -53,9 +57,11 @@ def run(inputs, outputs, params):
         study = pd.read_csv(inputs["speed_accuracy"], comment="#")
         table = pd.concat([table, term_rows(study)], ignore_index=True)
     prov = common.provenance(params, list(inputs.values()))
-    prov["scene"] = prov["scene"] or ", ".join(spec["name"] for spec in params["scenes"])
+    prov["scene"] = "\n---\n".join(f"name: {spec['name']}" for spec in params["scenes"])
     common.write_csv(table, outputs["csv"], prov, index=False)
     plot_model_cost(table[table["ns_per_particle_step"].notna()], outputs, prov, params)
+    if "speed_accuracy" in inputs:
+        print(term_rows(study).to_string(index=False))
     return table
 
 

@@ -6,18 +6,19 @@
 Unlike run_sph, a run that the solver stops (``UnstableRun``) is a result here, not an
 error: a stability study maps where that happens. OUT.json holds the run's status, the time
 and message of a failure, wall time [s], steps, particles and particle-steps, the dam-break
-front and residual-height errors (``post.dam_break_accuracy``), the density error, the
-wall-pressure noise after the impact on the far wall and the study's class of the run
+front and residual-height errors (``post.dam_break_accuracy``), the density error (of the
+collapse, T <= 2.5, and of the whole run), the wall-pressure noise after the impact on the far wall and the study's class of the run
 (``post.stability``). params: column_width_m, reference_dir, rho_ref_kg_m3, sensor
 {x_wall_m, z_from_m, z_to_m}. Exit status 0 (complete or stopped), 2 for a scene that is
 refused before the run (the message names the key).
 """
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
-from ..post.dam_break_accuracy import front_and_height_errors
+from ..post.dam_break_accuracy import T_MAX, front_and_height_errors
 from ..post.stability import classify, density_error, pressure_noise, sensor_series
 from ..post.surge import dam_break_series
 from ..run import provenance as run_provenance
@@ -39,7 +40,10 @@ def measure(run_dir: Path, params: dict) -> dict:
     width = params["column_width_m"]
     series = dam_break_series(path, width)
     out = front_and_height_errors(series, params["reference_dir"])
-    out["density_error"] = density_error(path, params["rho_ref_kg_m3"])
+    # the class reads the density error of the collapse (T <= 2.5), before any impact
+    collapse_s = T_MAX / math.sqrt(2.0 * GRAVITY / width)
+    out["density_error"] = density_error(path, params["rho_ref_kg_m3"], collapse_s)
+    out["density_error_whole_run"] = density_error(path, params["rho_ref_kg_m3"])
     sensor = params["sensor"]
     pressure_scale = params["rho_ref_kg_m3"] * GRAVITY * 2.0 * width     # rho g H, H = 2a
     impact, noise = pressure_noise(sensor_series(path, sensor["x_wall_m"], sensor["z_from_m"],
