@@ -10,13 +10,14 @@ Writes benchmarks/results/core_scaling.csv (median wall time of each loop on 1 a
 and the speed-up).
 """
 import argparse
-import time
 from pathlib import Path
 
 import numba
 import numpy as np
 import pandas as pd
 from numba import njit, prange
+
+from scoursph.post.model_cost import median_s
 
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -38,16 +39,6 @@ def throughput_bound(a, out, reps):
             for i in range(a.size):
                 s += a[i] * 1.0001 + r
         out[c] = s
-
-
-def median_s(function, repeats):
-    function()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times))
 
 
 def main():
