@@ -101,6 +101,29 @@ def mean_fluid_neighbours(app) -> float:
     return (total - n_fluid) / n_fluid       # the fluid query finds the particle itself
 
 
+def front_series(fluid, advance, dt, until_s, every_s, dx, setup_s) -> dict:
+    """Run to until_s [s]; the surge front every every_s: the third largest fluid x plus
+    dx/2 [m from the back wall at x = 0], as scoursph's ``post.surge.surge_front``."""
+    def front():
+        x = np.sort(fluid.get("x"))
+        return float(x[-3] + 0.5 * dx)
+
+    times, fronts, t, steps = [0.0], [front()], 0.0, 0
+    tic = time.perf_counter()
+    while t < until_s - 1e-12:
+        count = max(1, int(round(every_s / dt)))
+        advance(count)
+        t += count * dt
+        steps += count
+        if not np.all(np.isfinite(fluid.get("rho"))):
+            return {"status": "unstable", "failure_time_s": t, "t_s": times, "front_m": fronts,
+                    "steps": steps, "wall_time_s": time.perf_counter() - tic}
+        times.append(t)
+        fronts.append(front())
+    return {"status": "complete", "t_s": times, "front_m": fronts, "steps": steps,
+            "wall_time_s": time.perf_counter() - tic, "setup_s": setup_s}
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--particles", required=True, help=".npz from peer_pysph.py")
@@ -110,6 +133,9 @@ def main():
     parser.add_argument("--integrator", choices=sorted(INTEGRATORS), default="epec")
     parser.add_argument("--alpha", type=float, default=0.1)
     parser.add_argument("--openmp", action="store_true")
+    parser.add_argument("--until-s", type=float, default=0.0,
+                        help="run to this time [s] recording the surge front instead of timing")
+    parser.add_argument("--front-every-s", type=float, default=0.005)
     args = parser.parse_args()
 
     data = np.load(args.particles)
@@ -136,6 +162,13 @@ def main():
             solver.integrator.step(t, dt)
             t += dt
 
+    fluid = app.particles[[pa.name for pa in app.particles].index("fluid")]
+    if args.until_s > 0.0:
+        series = front_series(fluid, advance, dt, args.until_s, args.front_every_s,
+                              case["h"] / case["hdx"], time.perf_counter() - start)
+        series["n_particles"] = sum(pa.get_number_of_particles() for pa in app.particles)
+        print(json.dumps(series))
+        return
     advance(args.warmup)
     setup_s = time.perf_counter() - start
     walls = []

@@ -81,6 +81,7 @@ studies:                       # issue 16: speed against accuracy, stability, mo
       - {name: h_over_dx_1.3, overrides: [resolution.h_over_dx=1.3]}
       - {name: h_over_dx_2.0, overrides: [resolution.h_over_dx=2.0]}
       - {name: one_evaluation, overrides: [numerics.integrator=lagged_predictor]}
+    pysph: {enabled: true, resolutions: [10, 20, 40]}   # PySPH's WCSPH beside (needs a C++ compiler)
     t21_variants: [dx12mm, dx8mm_60s]  # T21 runs of simulations.t21_scour
     t21_reference: dx8mm_60s           # the finest of them
   stability:

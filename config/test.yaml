@@ -60,6 +60,7 @@ studies:
     variants_at: 10
     variants:
       - {name: no_density_diffusion, overrides: [numerics.density_diffusion=0.0]}
+    pysph: {enabled: false}           # builds PySPH from source: too long for the quick look
     t21_variants: [smoke, smoke_fine]
     t21_reference: smoke_fine
   stability:

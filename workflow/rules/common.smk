@@ -213,6 +213,14 @@ CASE_PARAMS = {"column_width_m": STUDIES["column_width_m"], "reference_dir": con
                "rho_ref_kg_m3": 1000.0, "sensor": STUDIES["far_wall_sensor"]}
 
 
+def pysph_case_files():
+    """The PySPH runs of the speed-accuracy study, if switched on."""
+    spec = STUDIES["speed_accuracy"].get("pysph", {})
+    if not spec.get("enabled", False):
+        return []
+    return [f"results/studies/speed_accuracy_pysph/pysph_a{n}.json" for n in spec["resolutions"]]
+
+
 def study_case_files(study):
     return [f"results/studies/{study}/{case}.json" for case in STUDY_CASES[study]]
 T21_STUDY = STUDIES["speed_accuracy"]

@@ -29,10 +29,48 @@ rule run_study_case:
         "{params.overrides} --params {params.cfg:q} > {log} 2>&1"
 
 
+rule build_pysph_env:
+    """PySPH in its own environment, benchmarks/.venv-pysph (builds from source: needs a C++
+    compiler; studies.speed_accuracy.pysph.enabled: false leaves PySPH off the chart)."""
+    input:
+        script="benchmarks/peer_pysph.py",
+    output:
+        marker="benchmarks/.venv-pysph/built",
+    log:
+        "logs/studies/build_pysph_env.log",
+    threads: 1
+    resources:
+        runtime=30,
+        mem_mb=4000,
+    shell:
+        "cd benchmarks && python -c 'import peer_pysph; peer_pysph.ensure_pysph()' > ../{log} 2>&1 "
+        "&& touch ../{output.marker}"
+
+
+rule run_pysph_case:
+    """PySPH's WCSPH on the dam break at one a/dx, its front against the references."""
+    input:
+        env="benchmarks/.venv-pysph/built",
+        script="benchmarks/pysph_front.py",
+        child="benchmarks/_pysph_dam_break.py",
+    output:
+        json="results/studies/speed_accuracy_pysph/pysph_a{across}.json",
+    log:
+        "logs/studies/pysph_a{across}.log",
+    threads: 1
+    resources:
+        runtime=60,
+        mem_mb=4000,
+    shell:
+        "cd benchmarks && python pysph_front.py --across {wildcards.across} --threads {threads} "
+        "--out ../{output.json} > ../{log} 2>&1"
+
+
 rule make_study_speed_accuracy:
     """Error against wall time: dam-break variants and T21 resolutions, with the Pareto front."""
     input:
         cases=study_case_files("speed_accuracy"),
+        pysph=pysph_case_files(),
         t21_runs=[f"{sim_dir(T21_SIM, v)}/particles.h5" for v in T21_STUDY["t21_variants"]],
         step=step_module("make_study_speed_accuracy"),
     output:

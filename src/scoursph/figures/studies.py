@@ -21,15 +21,27 @@ def _speed_panel(ax, dam, error, title):
     ax.set_title(title, fontsize=8)
 
 
-def plot_speed_accuracy(dam, t21, outputs, prov, params):
+def _peer_points(ax, peers, error):
+    if not len(peers):
+        return
+    done = peers[peers["status"] == "complete"].sort_values("wall_time_s")
+    ax.plot(done["wall_time_s"], 100 * done[error], "k^--", mfc="none", label="PySPH WCSPH")
+    for _, r in done.iterrows():
+        ax.annotate(f"a/{r['a_over_dx']:g}", (r["wall_time_s"], 100 * r[error]), fontsize=6,
+                    xytext=(3, -8), textcoords="offset points")
+
+
+def plot_speed_accuracy(dam, peers, t21, outputs, prov, params):
     cols = 3 if len(t21) else 2
     fig, axes = figure(params, 1, cols, height_in=3.6)
-    _speed_panel(axes[0, 0], dam, "front_rms_interfoam",
-                 "dam break vs interFoam (T 0.5-2.5)")
-    _speed_panel(axes[0, 1], dam, "front_rms_martin_moyce",
-                 "dam break vs Martin & Moyce (T <= 2.5)")
+    for ax, error, title in ((axes[0, 0], "front_rms_interfoam",
+                              "dam break vs interFoam (T 0.5-2.5)"),
+                             (axes[0, 1], "front_rms_martin_moyce",
+                              "dam break vs Martin & Moyce (T <= 2.5)")):
+        _speed_panel(ax, dam, error, title)
+        _peer_points(ax, peers, error)
     axes[0, 1].legend(fontsize=6, loc="lower right")
-    note = "PySPH is not on this chart: its rule is not part of the pipeline"
+    note = "" if len(peers) else "PySPH switched off in this profile (studies.speed_accuracy.pysph)"
     if len(t21):
         ax = axes[0, 2]
         coarse = t21[~t21["is_reference"]]
@@ -40,7 +52,7 @@ def plot_speed_accuracy(dam, t21, outputs, prov, params):
                         fontsize=6, xytext=(3, 3), textcoords="offset points")
         ref = t21[t21["is_reference"]].iloc[0]
         ax.set(xscale="log", xlabel="wall time [s]", ylabel="RMS difference [mm]")
-        ax.set_title(f"T21 vs the dx {1e3 * ref['dx_m']:g} mm run "
+        ax.set_title(f"T21 vs dx {1e3 * ref['dx_m']:g} mm "
                      f"({ref['wall_time_s']:.0f} s)", fontsize=8)
         ax.legend(fontsize=6)
     save_figure(fig, outputs, prov, params, note)

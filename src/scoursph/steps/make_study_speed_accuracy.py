@@ -2,11 +2,12 @@
 T21 resolutions, with the Pareto front.
 
     python -m scoursph.steps.make_study_speed_accuracy --in cases="A.json B.json ..."
-           [--in t21_runs="RUN/particles.h5 ..."] --out csv=... --out png=... --params JSON
+           [--in pysph="P.json ..."] [--in t21_runs="RUN/particles.h5 ..."] --out csv=... --out png=... --params JSON
 
 params: cases {case: {variant, a_over_dx}} (the dam-break cases, one JSON each from
 run_study_case), t21_reference (the finest T21 variant; the others are compared with it),
-style. Dam break: the front's RMS error against interFoam (the solver's own error) and
+style. PySPH's runs (benchmarks/pysph_front.py), if given, are drawn beside scoursph's and
+left out of its Pareto front. Dam break: the front's RMS error against interFoam (the solver's own error) and
 against Martin & Moyce, the residual height's largest error, wall time [s], particle-steps.
 T21: the RMS difference of z_s(t) [m] from the finest run over their common times, and of
 the bed profile z_b(x) [m] at the last common bed record, against wall time.
@@ -73,15 +74,23 @@ def t21_rows(run_dirs, reference: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def peer_rows(paths) -> pd.DataFrame:
+    """The PySPH runs (benchmarks/pysph_front.py), one JSON each."""
+    rows = [{"scene": "dam_break (PySPH)", "case": Path(p).stem,
+             **json.loads(Path(p).read_text())} for p in paths]
+    return pd.DataFrame(rows)
+
+
 def run(inputs, outputs, params):
     cases = common.split_paths(inputs["cases"])
     dam = dam_break_rows(cases, params["cases"])
+    peers = peer_rows(common.split_paths(inputs.get("pysph", "")))
     t21_dirs = common.split_paths(inputs.get("t21_runs", ""))
     t21 = t21_rows(t21_dirs, params.get("t21_reference", ""))
-    table = pd.concat([dam, t21], ignore_index=True)
+    table = pd.concat([dam, peers, t21], ignore_index=True)
     prov = common.provenance(params, cases + t21_dirs)
     common.write_csv(table, outputs["csv"], prov, index=False)
-    plot_speed_accuracy(dam, t21, outputs, prov, params)
+    plot_speed_accuracy(dam, peers, t21, outputs, prov, params)
     return table
 
 
