@@ -41,9 +41,14 @@ def planned_jobs(result) -> dict:
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
     work = tmp_path_factory.mktemp("pipeline")
-    for item in ("Snakefile", "workflow", "config", "profiles", "data", "src"):
+    # benchmarks/: the PySPH rules' scripts, without their results and environment
+    skip = shutil.ignore_patterns("results", ".venv-pysph", "__pycache__")
+    for item in ("Snakefile", "workflow", "config", "profiles", "data", "src", "benchmarks"):
         source = REPO / item
-        (shutil.copytree if source.is_dir() else shutil.copy)(source, work / item)
+        if source.is_dir():
+            shutil.copytree(source, work / item, ignore=skip)
+        else:
+            shutil.copy(source, work / item)
     return work
 
 
@@ -58,6 +63,16 @@ def test_dry_run_of_default_profile_plans_every_output(workdir):
     assert len(sweep["points"]) >= 8
     # runs: dam break, sill, the sweep and the T21 resolution pair
     assert jobs["run_sph"] == 2 + len(sweep["points"]) + 2
+    # the studies: every case of each, PySPH beside the speed-accuracy cases
+    studies = yaml.safe_load((workdir / "config/config.yaml").read_text())["studies"]
+    speed, stability = studies["speed_accuracy"], studies["stability"]
+    assert jobs["run_study_case"] == (
+        len(speed["resolutions"]) + len(speed["variants"])
+        + len(stability["courant"]) * len(stability["sound_speed_ratio"])
+        + len(stability["density_diffusion"]) + len(stability["h_over_dx"]))
+    assert jobs["run_pysph_case"] == len(speed["pysph"]["resolutions"])
+    for name in ("make_study_speed_accuracy", "make_study_stability", "make_model_cost"):
+        assert jobs[name] == 1, name
 
 
 def test_sweep_point_sets_inflow_and_tailwater_by_hand(workdir):
