@@ -94,6 +94,16 @@ studies:                       # issue 16: speed against accuracy, stability, mo
     density_diffusion: [0.0, 0.05, 0.2]          # the grid's own is below
     grid_density_diffusion: 0.1                  # config/scenes/dam_break.yaml
     h_over_dx: [1.3, 2.0]                        # 1.5 is the grid's own
+  stability_t21:                # a short T21 run: failures, and the bed's pressure scatter
+    scene: config/scenes/t21_scour.yaml
+    measure: bed
+    from_time_s: 1.0             # the scatter over the snapshots from here on
+    common: [resolution.dx=0.0125, output.end_time=2.0, output.interval=0.1]
+    courant: [0.25, 0.5]
+    sound_speed_ratio: [5, 10, 20]   # c0 / 2 m/s (the scene's velocity scale)
+    at: {courant: 0.25, sound_speed_ratio: 10}
+    density_diffusion: [0.0, 0.05, 0.2]   # the scene's own is 0.1
+    eta_max: [0.1, 1.0]                   # m^2/s; the scene's own is 0.01
   model_cost:
     calls: 20
     scenes:

@@ -73,6 +73,16 @@ studies:
     density_diffusion: [0.0]
     grid_density_diffusion: 0.1
     h_over_dx: []
+  stability_t21:
+    scene: config/scenes/t21_scour.yaml
+    measure: bed
+    from_time_s: 0.1
+    common: [resolution.dx=0.02, output.end_time=0.3, output.interval=0.05, output.bed.interval=0.05]
+    courant: [0.25]
+    sound_speed_ratio: [10]
+    at: {courant: 0.25, sound_speed_ratio: 10}
+    density_diffusion: [0.2]
+    eta_max: []
   model_cost:
     calls: 3
     scenes:

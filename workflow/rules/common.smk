@@ -181,11 +181,20 @@ def speed_accuracy_cases():
     return cases
 
 
-def stability_cases():
+# the one-setting variations of a stability study: config key -> scene override
+STABILITY_SETTINGS = {"density_diffusion": "numerics.density_diffusion",
+                      "h_over_dx": "resolution.h_over_dx",
+                      "eta_max": "materials.sand.eta_max"}
+
+
+def stability_cases(name):
     """{case: (overrides, meta)}: the grid of Courant number x c0/U_max, then one setting at a
-    time (density diffusion, h/dx) at the point ``at`` of the grid."""
-    spec = STUDIES["stability"]
-    base = [*spec["common"], dam_break_dx(spec["a_over_dx"])]
+    time (STABILITY_SETTINGS) at the point ``at`` of the grid. The dam-break study sets dx by
+    a_over_dx, the T21 study in its common overrides."""
+    spec = STUDIES[name]
+    base = [*spec["common"]]
+    if "a_over_dx" in spec:
+        base.append(dam_break_dx(spec["a_over_dx"]))
 
     def setting(courant, ratio):
         return [f"numerics.courant={courant}", f"sound_speed.mach={1.0 / ratio:.6g}"]
@@ -198,8 +207,7 @@ def stability_cases():
                 {"study_axis": "grid", "courant": courant, "sound_speed_ratio": ratio,
                  "value": float("nan")})
     at = spec["at"]
-    for key, override in (("density_diffusion", "numerics.density_diffusion"),
-                          ("h_over_dx", "resolution.h_over_dx")):
+    for key, override in STABILITY_SETTINGS.items():
         for value in spec.get(key, []):
             cases[f"{key}{value}"] = (
                 [*base, *setting(at["courant"], at["sound_speed_ratio"]), f"{override}={value}"],
@@ -208,9 +216,17 @@ def stability_cases():
     return cases
 
 
-STUDY_CASES = {"speed_accuracy": speed_accuracy_cases(), "stability": stability_cases()}
+STUDY_CASES = {"speed_accuracy": speed_accuracy_cases(), "stability": stability_cases("stability"),
+               "stability_t21": stability_cases("stability_t21")}
 CASE_PARAMS = {"column_width_m": STUDIES["column_width_m"], "reference_dir": config["reference_dir"],
                "rho_ref_kg_m3": 1000.0, "sensor": STUDIES["far_wall_sensor"]}
+
+
+def case_params(study):
+    """What run_study_case measures in a case of this study (dam break or T21 bed)."""
+    spec = STUDIES[study]
+    return params_json(CASE_PARAMS, measure=spec.get("measure", "dam_break"),
+                       from_time_s=spec.get("from_time_s", 0.0))
 
 
 def pysph_case_files():

@@ -14,7 +14,7 @@ rule run_study_case:
         overrides=lambda wc: " ".join(f"--set {shlex.quote(o)}"
                                       for o in STUDY_CASES[wc.study][wc.case][0]),
         run_dir="results/studies/{study}/runs/{case}",
-        cfg=params_json(CASE_PARAMS),
+        cfg=lambda wc: case_params(wc.study),
     log:
         "logs/studies/{study}_{case}.log",
     benchmark:
@@ -94,9 +94,11 @@ rule make_study_speed_accuracy:
 
 
 rule make_study_stability:
-    """The stability map (Courant x c0/U_max) and the pressure noise of the dam break."""
+    """The stability map (Courant x c0/U_max) and the pressure noise of the dam break; the
+    T21 bed's pressure scatter over the same settings and eta_max."""
     input:
         cases=study_case_files("stability"),
+        t21_cases=study_case_files("stability_t21"),
         step=step_module("make_study_stability"),
     output:
         csv=report("results/tables/study_stability.csv",
@@ -107,6 +109,8 @@ rule make_study_stability:
         io=step_io,
         cfg=params_json(config["figures"]["style"], figure="study_stability",
                         cases={c: meta for c, (_, meta) in STUDY_CASES["stability"].items()},
+                        t21_cases={c: meta for c, (_, meta)
+                                   in STUDY_CASES["stability_t21"].items()},
                         noise_courant=STUDIES["stability"]["at"]["courant"],
                         noise_sound_speed_ratio=STUDIES["stability"]["at"]["sound_speed_ratio"],
                         grid_density_diffusion=STUDIES["stability"]["grid_density_diffusion"]),

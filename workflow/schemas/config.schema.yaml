@@ -78,7 +78,7 @@ properties:
   studies:
     type: object
     description: "the three studies (workflow/rules/studies.smk): speed_accuracy, stability, model_cost"
-    required: [column_width_m, far_wall_sensor, speed_accuracy, stability, model_cost]
+    required: [column_width_m, far_wall_sensor, speed_accuracy, stability, stability_t21, model_cost]
     properties:
       column_width_m: {type: number, exclusiveMinimum: 0}
       speed_accuracy:
@@ -87,6 +87,9 @@ properties:
       stability:
         type: object
         required: [scene, a_over_dx, common, courant, sound_speed_ratio, at]
+      stability_t21:
+        type: object
+        required: [scene, measure, common, courant, sound_speed_ratio, at]
       model_cost:
         type: object
         required: [scenes]

@@ -70,10 +70,8 @@ def _noise_panel(ax, table, x, xlabel, title):
     ax.set_title(title, fontsize=8)
 
 
-def plot_stability(table, outputs, prov, params):
-    fig, axes = figure(params, 1, 3, height_in=3.6)
-    ax = axes[0, 0]
-    grid = table[table["study_axis"] == "grid"]
+def _class_map(ax, grid, title):
+    """Courant number x c0/U_max, one marker per class, failure times beside failed runs."""
     ratios = sorted(grid["sound_speed_ratio"].unique())
     for label, (marker, colour) in CLASS_STYLE.items():
         part = grid[grid["class"] == label]
@@ -83,10 +81,30 @@ def plot_stability(table, outputs, prov, params):
         ax.annotate(f"t = {r['failure_time_s']:.3f} s", (r["sound_speed_ratio"], r["courant"]),
                     fontsize=6, xytext=(4, -8), textcoords="offset points")
     ax.set(xscale="log", xlabel="c0 / U_max", ylabel="Courant number")
-    ax.set_title("stable, inaccurate, failed", fontsize=8)
     ax.set_xticks(ratios, [f"{v:g}" for v in ratios])
     ax.minorticks_off()
+    ax.set_title(title, fontsize=8)
     ax.legend(fontsize=7)
+
+
+def _bed_panel(ax, t21):
+    """The T21 bed's pressure scatter of each case that ran to the end."""
+    done = t21[t21["class"] != "failed"].reset_index(drop=True)
+    labels = [r["case"] for _, r in done.iterrows()]
+    ax.bar(range(len(done)), done["bed_pressure_scatter_Pa"], color="C0")
+    for k, value in enumerate(done["bed_pressure_scatter_Pa"]):
+        ax.annotate(f"{value:.3g}", (k, value), ha="center", va="bottom", fontsize=6)
+    ax.set_xticks(range(len(done)), labels, rotation=60, ha="right", fontsize=6)
+    ax.set(ylabel="bed pressure scatter [Pa]", yscale="log")
+    ax.set_title("T21 bed: scatter about a line in z (submerged weight at 0.1 m: 971 Pa)",
+                 fontsize=8)
+
+
+def plot_stability(table, t21, outputs, prov, params):
+    rows = 2 if len(t21) else 1
+    fig, axes = figure(params, rows, 3, height_in=3.6)
+    grid = table[table["study_axis"] == "grid"]
+    _class_map(axes[0, 0], grid, "dam break: stable, inaccurate, failed")
     at = grid[grid["courant"] == params["noise_courant"]]
     _noise_panel(axes[0, 1], at, "sound_speed_ratio", "c0 / U_max",
                  f"noise vs sound speed (Courant {params['noise_courant']:g})")
@@ -95,6 +113,13 @@ def plot_stability(table, outputs, prov, params):
         value=params["grid_density_diffusion"])
     _noise_panel(axes[0, 2], pd.concat([diffusion, base]), "value",
                  "density diffusion delta", "noise vs density diffusion")
+    if len(t21):
+        _class_map(axes[1, 0], t21[t21["study_axis"] == "grid"],
+                   "T21: failed by the solver's checks, or not")
+        gs = axes[1, 1].get_gridspec()
+        axes[1, 1].remove()
+        axes[1, 2].remove()
+        _bed_panel(fig.add_subplot(gs[1, 1:]), t21)
     save_figure(fig, outputs, prov, params)
 
 

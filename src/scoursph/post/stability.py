@@ -1,4 +1,4 @@
-"""Where a run fails: its density error, the pressure noise at a wall, and its class.
+"""Where a run fails: its density error, the pressure noise at a wall or in a bed, its class.
 
 A run of a stability study is one of
 - ``failed``: the solver stopped it (``UnstableRun``: non-finite values, runaway density, a
@@ -21,6 +21,14 @@ NOISE_WINDOW_S, in units of rho g H: the ringing of the weakly compressible pres
 water-hammer amplitude rho c U at the impact; period about 4 L / c, 0.02 s for L = 0.1 m at
 c = 20 m/s) that a mean over a longer window does not follow. (A running median would: of
 five samples of a ringing of period two it takes the majority sign.)
+
+Bed pressure scatter (the T21 scene): in columns two particle spacings wide, the sediment
+particles below the top two rows of the column, and the RMS departure of their pressure
+from a straight line in z fitted to them [Pa]; the median over the columns and the
+snapshots from a time on. The pore pressure is a straight line in z within a column
+(hydrostatic below the bed surface, ``sph.pore_pressure``), so this is also the scatter of
+the effective pressure that the Mohr-Coulomb yield stress of Eq. 4 takes, against the
+submerged weight of the bed, (rho_sat - rho_w) g d = 971 Pa at d = 0.1 m.
 """
 import numpy as np
 import pandas as pd
@@ -28,6 +36,9 @@ import pandas as pd
 from ..io import read_snapshot, snapshot_count
 
 FLUID, WALL = 0, 1
+SEDIMENT = 1
+BED_TOP_ROWS = 2           # rows below a column's top left out of the bed scatter
+MIN_COLUMN_PARTICLES = 6
 DENSITY_LIMIT = 0.01
 FRONT_LIMIT = 0.10
 IMPACT_FRACTION = 0.05
@@ -88,3 +99,39 @@ def classify(status: str, density: float, front_error: float) -> str:
     if density > DENSITY_LIMIT or not np.isfinite(front_error) or front_error > FRONT_LIMIT:
         return "inaccurate"
     return "stable"
+
+
+def bed_pressure_scatter(run, from_time_s: float) -> tuple[float, int]:
+    """(median RMS departure of the bed's pressure from a straight line in z [Pa], number of
+    column fits) over the snapshots from from_time_s (module docstring); (NaN, 0) if none."""
+    scatter = []
+    for k in range(snapshot_count(run)):
+        ds = read_snapshot(run, k)
+        if ds.attrs["time"] < from_time_s:
+            continue
+        bed = (ds.kind.values == FLUID) & (ds.phase.values == SEDIMENT)
+        scatter += column_scatter(ds.x.values[bed], ds.z.values[bed], ds.p.values[bed],
+                                  ds.attrs["dx"])
+    if not scatter:
+        return float("nan"), 0
+    return float(np.median(scatter)), len(scatter)
+
+
+def column_scatter(x, z, p, dx: float) -> list:
+    """Per column 2 dx wide: the RMS departure [Pa] of p from the straight line in z fitted
+    to the particles below the column's top BED_TOP_ROWS rows (columns with fewer than
+    MIN_COLUMN_PARTICLES of them are left out)."""
+    out = []
+    if len(x) == 0:
+        return out
+    column = np.floor((x - x.min()) / (2.0 * dx)).astype(int)
+    for c in np.unique(column):
+        here = column == c
+        # the top rows are the particles within (BED_TOP_ROWS - 1/2) dx of the column's top
+        below = here & (z < z[here].max() - (BED_TOP_ROWS - 0.5) * dx)
+        if np.count_nonzero(below) < MIN_COLUMN_PARTICLES:
+            continue
+        slope, intercept = np.polyfit(z[below], p[below], 1)
+        residual = p[below] - (slope * z[below] + intercept)
+        out.append(float(np.sqrt(np.mean(residual ** 2))))
+    return out

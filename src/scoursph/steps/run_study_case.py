@@ -9,7 +9,8 @@ and message of a failure, wall time [s], steps, particles and particle-steps, th
 front and residual-height errors (``post.dam_break_accuracy``), the density error (of the
 collapse, T <= 2.5, and of the whole run), the wall-pressure noise after the impact on the far wall and the study's class of the run
 (``post.stability``). params: column_width_m, reference_dir, rho_ref_kg_m3, sensor
-{x_wall_m, z_from_m, z_to_m}. Exit status 0 (complete or stopped), 2 for a scene that is
+{x_wall_m, z_from_m, z_to_m}; with measure = bed (a T21 case) instead the bed's pressure
+scatter over the snapshots from from_time_s, and the class from the solver's checks alone. Exit status 0 (complete or stopped), 2 for a scene that is
 refused before the run (the message names the key).
 """
 import argparse
@@ -19,7 +20,8 @@ import sys
 from pathlib import Path
 
 from ..post.dam_break_accuracy import T_MAX, front_and_height_errors
-from ..post.stability import classify, density_error, pressure_noise, sensor_series
+from ..post.stability import (bed_pressure_scatter, classify, density_error, pressure_noise,
+                              sensor_series)
 from ..post.surge import dam_break_series
 from ..run import provenance as run_provenance
 from ..run import run_scene
@@ -35,7 +37,15 @@ def particles_file(run_dir: Path) -> Path:
     return done if done.exists() else run_dir / "particles.h5.partial"
 
 
+def measure_bed(run_dir: Path, params: dict) -> dict:
+    """The T21 bed: the pressure scatter about a straight line in z (``post.stability``)."""
+    scatter, fits = bed_pressure_scatter(particles_file(run_dir), params.get("from_time_s", 0.0))
+    return {"bed_pressure_scatter_Pa": scatter, "bed_column_fits": fits}
+
+
 def measure(run_dir: Path, params: dict) -> dict:
+    if params.get("measure", "dam_break") == "bed":
+        return measure_bed(run_dir, params)
     path = particles_file(run_dir)
     width = params["column_width_m"]
     series = dam_break_series(path, width)
@@ -69,8 +79,11 @@ def run(scene_path, run_dir, out_json, overrides, params) -> int:
               "particle_steps": summary.steps * summary.particles,
               "overrides": list(overrides)}
     result.update(measure(run_dir, params))
-    result["class"] = classify(summary.status, result["density_error"],
-                               result["front_rms_interfoam"])
+    if "density_error" in result:
+        result["class"] = classify(summary.status, result["density_error"],
+                                   result["front_rms_interfoam"])
+    else:    # the bed measure: the solver's own checks decide
+        result["class"] = "stable" if summary.status == "complete" else "failed"
     prov = common.provenance({**params, "overrides": list(overrides)},
                              [particles_file(run_dir)])
     prov["scene"] = prov["scene"] or run_provenance(scene)["scene"]   # a stopped run's file

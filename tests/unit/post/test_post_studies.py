@@ -4,7 +4,7 @@ import pandas as pd
 
 from scoursph.post.dam_break_accuracy import front_and_height_errors
 from scoursph.post.pareto import pareto_front
-from scoursph.post.stability import classify, pressure_noise
+from scoursph.post.stability import classify, column_scatter, pressure_noise
 
 from ...conftest import REFERENCE
 
@@ -56,3 +56,22 @@ def test_classes():
     assert classify("complete", 0.005, 0.12) == "inaccurate"      # front 12 % off
     assert classify("complete", 0.005, float("nan")) == "inaccurate"
     assert classify("complete", 0.005, 0.05) == "stable"
+
+
+def test_bed_scatter_is_the_departure_from_the_hydrostatic_line():
+    """Two columns of 10 particles (0.01 m apart in z), p = 5000 - 19 500 z [Pa] (a bed's
+    linear pressure) plus a pattern +10, -10, -10, +10, ... on the 8 particles below the top
+    two rows: a pattern orthogonal to a constant and to z, so the fitted line is the linear
+    part and the scatter is exactly 10 Pa in each column; the top two rows are left out
+    (there they carry 1000 Pa)."""
+    dx = 0.01
+    z_col = np.arange(10) * dx
+    pattern = 10.0 * np.array([1, -1, -1, 1, 1, -1, -1, 1])
+    x, z, p = [], [], []
+    for column in range(2):
+        x += [column * 2 * dx + 0.005] * 10
+        z += list(z_col)
+        p += list(5000.0 - 19500.0 * z_col[:8] + pattern) + [1000.0, 1000.0]
+    scatter = column_scatter(np.array(x), np.array(z), np.array(p), dx)
+    assert len(scatter) == 2
+    assert np.allclose(scatter, 10.0, atol=1e-9)
