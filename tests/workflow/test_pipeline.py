@@ -65,11 +65,13 @@ def test_dry_run_of_default_profile_plans_every_output(workdir):
     assert jobs["run_sph"] == 2 + len(sweep["points"]) + 2
     # the studies: every case of each, PySPH beside the speed-accuracy cases
     studies = yaml.safe_load((workdir / "config/config.yaml").read_text())["studies"]
-    speed, stability = studies["speed_accuracy"], studies["stability"]
-    assert jobs["run_study_case"] == (
-        len(speed["resolutions"]) + len(speed["variants"])
-        + len(stability["courant"]) * len(stability["sound_speed_ratio"])
-        + len(stability["density_diffusion"]) + len(stability["h_over_dx"]))
+    speed = studies["speed_accuracy"]
+    cases = len(speed["resolutions"]) + len(speed["variants"])
+    for name in ("stability", "stability_t21"):
+        spec = studies[name]
+        cases += len(spec["courant"]) * len(spec["sound_speed_ratio"]) + sum(
+            len(spec.get(key, [])) for key in ("density_diffusion", "h_over_dx", "eta_max"))
+    assert jobs["run_study_case"] == cases
     assert jobs["run_pysph_case"] == len(speed["pysph"]["resolutions"])
     for name in ("make_study_speed_accuracy", "make_study_stability", "make_model_cost"):
         assert jobs[name] == 1, name
