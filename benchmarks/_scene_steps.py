@@ -15,7 +15,8 @@ cProfile over a second window of the same length) and profiled_wall_s (that wind
 time); 1 - compiled_s / profiled_wall_s counts everything else (interpreter, NumPy calls from
 Python, the profiler's own overhead) as Python time: an upper bound.
 --save-after N FILE writes the live arrays after N steps from the loaded state (the
-round-off comparison of two code versions).
+round-off comparison of two code versions); --develop-s S runs the scene from its initial
+state for S seconds and saves the state to --state (``scene_throughput.developed_state``).
 """
 import argparse
 import cProfile
@@ -78,12 +79,23 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--scene", required=True)
     parser.add_argument("--dx", type=float, required=True)
-    parser.add_argument("--state", required=True)
+    parser.add_argument("--state", required=True,
+                        help="the saved state to time from; with --develop-s, where to save it")
+    parser.add_argument("--develop-s", type=float, default=0.0,
+                        help="run the scene from its initial state for this long [s] and save "
+                             "the state to --state instead of timing")
     parser.add_argument("--window-s", type=float, default=0.05)
     parser.add_argument("--profile", action="store_true")
     parser.add_argument("--save-after", nargs=2, metavar=("STEPS", "FILE"))
     args = parser.parse_args()
     scene = load_scene(SCENES / f"{args.scene}.yaml", [f"resolution.dx={args.dx}"])
+    if args.develop_s > 0.0:
+        state, model = prepare(scene)
+        model.evaluate(state)
+        run_window(model, state, args.develop_s)
+        save_state(args.state, state)
+        print(json.dumps({"particles": state.n, "developed_s": args.develop_s}))
+        return
     state, model = load_state(args.state, scene)
     model.evaluate(state)
     if args.save_after:

@@ -14,19 +14,19 @@ RMS errors from ``scoursph.post.dam_break_accuracy`` (no residual height: not re
 """
 import argparse
 import json
-import math
 import os
 import subprocess
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from peer_pysph import HERE, VENV_PYTHON, ensure_pysph, write_particles
 from scoursph.post.dam_break_accuracy import front_and_height_errors
+from scoursph.post.surge import dimensionless_front
 
 COLUMN_WIDTH = 0.1   # a [m]
-GRAVITY = 9.81
 
 
 def main():
@@ -48,10 +48,8 @@ def main():
             command.append("--openmp")
         out = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
     run = json.loads(out.stdout.strip().splitlines()[-1])
-    t = pd.Series(run["t_s"])
-    series = pd.DataFrame({"T": t * math.sqrt(2.0 * GRAVITY / COLUMN_WIDTH),
-                           "Z": pd.Series(run["front_m"]) / COLUMN_WIDTH,
-                           "tau": t * math.sqrt(GRAVITY / COLUMN_WIDTH), "H": float("nan")})
+    series = pd.DataFrame(dimensionless_front(np.array(run["t_s"]), np.array(run["front_m"]),
+                                              float("nan"), COLUMN_WIDTH))
     result = {"variant": "PySPH WCSPH", "a_over_dx": args.across, "status": run["status"],
               "wall_time_s": run["wall_time_s"], "particles": run["n_particles"],
               "steps": run["steps"], "particle_steps": run["steps"] * run["n_particles"],

@@ -59,18 +59,9 @@ def developed_state(case: str) -> Path:
     if path.exists():
         return path
     STATES.mkdir(parents=True, exist_ok=True)
-    code = (
-        "import sys; from pathlib import Path\n"
-        "sys.path.insert(0, str(Path(sys.argv[1]).parent))\n"
-        "from _scene_steps import save_state, SCENES\n"
-        "from scoursph.run import prepare\nfrom scoursph.scene import load_scene\n"
-        f"scene = load_scene(SCENES / '{scene}.yaml', ['resolution.dx={dx}'])\n"
-        "state, model = prepare(scene); model.evaluate(state); t = 0.0\n"
-        f"while t < {develop_s}:\n    t += model.step(state)[0]\n"
-        "save_state(sys.argv[2], state)\n")
     print(f"{case}: developing {develop_s} s of flow", flush=True)
-    subprocess.run([sys.executable, "-c", code, str(HERE / "_scene_steps.py"), str(path)],
-                   env={**os.environ, "NUMBA_NUM_THREADS": str(os.cpu_count())}, check=True)
+    child(["--scene", scene, "--dx", str(dx), "--state", str(path), "--develop-s",
+           str(develop_s)], threads=os.cpu_count())
     return path
 
 

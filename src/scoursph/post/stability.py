@@ -8,14 +8,14 @@ A run of a stability study is one of
 - ``stable``: neither.
 
 Density error: the 99th percentile over the fluid of |rho / rho_0 - 1|, the largest over the
-snapshots up to a time (a percentile, so that one splash particle does not decide). The
+snapshots up to a time (``snapshot_density_error`` of each) (a percentile, so that one splash particle does not decide). The
 weakly compressible method allows about Mach^2 = 1 % by design at c0 = 10 U_max while the
 water flows; an impact is different: its water hammer compresses by U / c0 (10 % at
 c0 = 10 U_max), so the class uses the density error of the flow before any impact (the
 dam break's collapse, T <= 2.5), and the whole run's is reported beside it.
 
 Wall-pressure noise: a pressure sensor on a wall (the mean pressure of the wall particles in
-a band of the wall, ``sensor_series``), and after the first impact (the sensor above
+a band of the wall, ``sensor_pressure`` of each snapshot), and after the first impact (the sensor above
 IMPACT_FRACTION of rho g H) the RMS of its departure from its centred running mean over
 NOISE_WINDOW_S, in units of rho g H: the ringing of the weakly compressible pressure (the
 water-hammer amplitude rho c U at the impact; period about 4 L / c, 0.02 s for L = 0.1 m at
@@ -45,33 +45,23 @@ IMPACT_FRACTION = 0.05
 NOISE_WINDOW_S = 0.05    # [s]
 
 
-def density_error(run, rho_ref: float, until_s: float = float("inf")) -> float:
-    """Largest over the snapshots up to until_s [s] of the 99th percentile of
-    |rho / rho_ref - 1| [-]."""
-    worst = 0.0
-    for k in range(snapshot_count(run)):
-        ds = read_snapshot(run, k)
-        if ds.attrs["time"] > until_s:
-            break
-        fluid = ds.kind.values == FLUID
-        if np.any(fluid):
-            worst = max(worst, float(np.percentile(np.abs(ds.rho.values[fluid] / rho_ref - 1.0),
-                                                   99.0)))
-    return worst
+def snapshot_density_error(ds, rho_ref: float) -> float:
+    """The 99th percentile over the fluid of one snapshot of |rho / rho_ref - 1| [-] (0 if
+    it holds no fluid)."""
+    fluid = ds.kind.values == FLUID
+    if not np.any(fluid):
+        return 0.0
+    return float(np.percentile(np.abs(ds.rho.values[fluid] / rho_ref - 1.0), 99.0))
 
 
-def sensor_series(run, x_wall: float, z_from: float, z_to: float) -> pd.DataFrame:
-    """t [s] and p [Pa]: the mean pressure of the wall particles of the wall face at x_wall
-    (within one particle spacing of it, the inner layer) with z_from <= z <= z_to."""
-    rows = []
-    for k in range(snapshot_count(run)):
-        ds = read_snapshot(run, k)
-        x, z = ds.x.values, ds.z.values
-        sensor = ((ds.kind.values == WALL) & (np.abs(x - x_wall) < ds.attrs["dx"])
-                  & (z >= z_from) & (z <= z_to))
-        p = float(ds.p.values[sensor].mean()) if np.any(sensor) else float("nan")
-        rows.append({"t_s": ds.attrs["time"], "p_Pa": p})
-    return pd.DataFrame(rows)
+def sensor_pressure(ds, x_wall: float, z_from: float, z_to: float) -> float:
+    """The mean pressure [Pa] of one snapshot's wall particles of the wall face at x_wall
+    (within one particle spacing of it, the inner layer) with z_from <= z <= z_to; NaN if
+    none."""
+    x, z = ds.x.values, ds.z.values
+    sensor = ((ds.kind.values == WALL) & (np.abs(x - x_wall) < ds.attrs["dx"])
+              & (z >= z_from) & (z <= z_to))
+    return float(ds.p.values[sensor].mean()) if np.any(sensor) else float("nan")
 
 
 def pressure_noise(series: pd.DataFrame, pressure_scale: float) -> tuple[float, float]:

@@ -26,22 +26,26 @@ def residual_height(x: np.ndarray, z: np.ndarray, dx: float, x_wall: float = 0.0
     return float(z[near].max() + 0.5 * dx - z_bed) if np.any(near) else 0.0
 
 
+def dimensionless_front(t, front, height, column_width: float, gravity: float = 9.81) -> dict:
+    """T, Z, tau, H (module docstring) of a time t [s], a front position and a residual
+    height [m] (scalars or arrays)."""
+    return {"T": t * np.sqrt(2.0 * gravity / column_width), "Z": front / column_width,
+            "tau": t * np.sqrt(gravity / column_width), "H": height / (2.0 * column_width)}
+
+
+def surge_row(ds, column_width: float, gravity: float = 9.81) -> dict:
+    """t_s, T, Z, tau, H of one snapshot (``io.read_snapshot``) of a dam-break run."""
+    fluid = ds.kind.values == FLUID
+    x, z = ds.x.values[fluid], ds.z.values[fluid]
+    dx, t = ds.attrs["dx"], ds.attrs["time"]
+    return {"t_s": t, **dimensionless_front(t, surge_front(x, dx), residual_height(x, z, dx),
+                                            column_width, gravity)}
+
+
 def dam_break_series(run, column_width: float, gravity: float = 9.81) -> pd.DataFrame:
     """T, Z, tau, H for every snapshot of a dam-break run directory."""
-    rows = []
-    for k in range(snapshot_count(run)):
-        ds = read_snapshot(run, k)
-        fluid = ds.kind.values == FLUID
-        x, z = ds.x.values[fluid], ds.z.values[fluid]
-        t = ds.attrs["time"]
-        rows.append({
-            "t_s": t,
-            "T": t * np.sqrt(2.0 * gravity / column_width),
-            "Z": surge_front(x, ds.attrs["dx"]) / column_width,
-            "tau": t * np.sqrt(gravity / column_width),
-            "H": residual_height(x, z, ds.attrs["dx"]) / (2.0 * column_width),
-        })
-    return pd.DataFrame(rows)
+    return pd.DataFrame([surge_row(read_snapshot(run, k), column_width, gravity)
+                         for k in range(snapshot_count(run))])
 
 
 def relative_errors(simulated_t, simulated_y, measured_t, measured_y) -> np.ndarray:

@@ -262,8 +262,8 @@ class Model:
         maxima = timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID)
         dt, limit = timestep.stable_time_step(self.h, self.sound_speed,
                                               self.numerics["courant"], *maxima)
-        self._check_time_step(s, dt, limit, self.numerics["courant"] * self.h
-                              / (self.sound_speed + maxima[0]))
+        self._check_time_step(s, dt, limit, timestep.acoustic_time_step(
+            self.h, self.sound_speed, self.numerics["courant"], maxima[0]))
         self._advance(s, 0.5 * dt)
         self.evaluate(s)
         self._advance(s, dt)

@@ -52,6 +52,21 @@ TOE_FILTER_TIME = 0.1      # [s] low-pass filter of the measured toe position (r
 # masks, the buffers' hooks took 0.17 ms of a 3.4 ms step of the T21 scene at 2.5k particles)
 
 @njit(cache=True)
+def hydrostatic_density(z, surface, rho_ref, gravity, sound_speed):
+    """Density [kg/m^3] of the hydrostatic pressure rho_ref |g| max(surface - z, 0) (z
+    and rho_ref scalars or arrays)."""
+    pressure = rho_ref * gravity * np.maximum(surface - z, 0.0)
+    return density_from_pressure(pressure, rho_ref, sound_speed)
+
+
+@njit(cache=True)
+def row_lag(row, rows, dx):
+    """Distance [m] by which row ``row`` of a sheared inflow column of ``rows`` rows trails
+    row 0 (module docstring)."""
+    return row / rows * dx
+
+
+@njit(cache=True)
 def move_inflow(n, kind, inflow_kind, x, x_old, fraction_dt, velocity):
     """x = x_old + fraction_dt U_c for the inflow buffer particles. [m]"""
     for i in range(n):
@@ -68,8 +83,7 @@ def move_outflow(n, kind, outflow_kind, x, x_old, u, w, z, rho, rho_ref, fractio
         if kind[i] == outflow_kind:
             x[i] = x_old[i] + fraction_dt * u[i]
             w[i] = 0.0
-            pressure = rho_ref[i] * weight * max(surface - z[i], 0.0)
-            rho[i] = density_from_pressure(pressure, rho_ref[i], sound_speed)
+            rho[i] = hydrostatic_density(z[i], surface, rho_ref[i], weight, sound_speed)
 
 
 @njit(cache=True)
@@ -93,7 +107,7 @@ def inflow_crossings(n, kind, fluid_kind, inflow_kind, x, z, mass, x_in, bed, dz
                 entered_mass += mass[i]
             else:
                 row = np.round((z[i] - bed) / dz - 0.5)
-                upstream = min(upstream, x[i] + row / rows * dx)
+                upstream = min(upstream, x[i] + row_lag(row, rows, dx))
     return back, entered, entered_mass, (upstream if upstream < np.inf else x_in)
 
 
@@ -131,9 +145,6 @@ def buffer_columns(h: float, dx: float) -> int:
     return int(np.ceil(2.0 * h / dx - 1e-9))
 
 
-def hydrostatic_density(z, surface, rho_ref, gravity, sound_speed):
-    pressure = rho_ref * gravity * np.maximum(surface - z, 0.0)
-    return density_from_pressure(pressure, rho_ref, sound_speed)
 
 
 class InflowBuffer:
@@ -162,14 +173,10 @@ class InflowBuffer:
         self.created_mass = 0.0      # mass of the columns created after the start
         self.mass_flow_target = self.rho_ref * self.velocity * self.depth   # [kg/m/s]
 
-    def _row_lag(self, row):
-        """Distance [m] by which row r of a sheared column trails row 0 (module docstring)."""
-        return row / self.rows * self.dx
-
     def _column(self, x: float) -> dict:
         row = np.arange(self.rows)
         z = self.bed + (row + 0.5) * self.dz
-        x = x - self._row_lag(row)
+        x = x - row_lag(row, self.rows, self.dx)
         rho = hydrostatic_density(z, self.bed + self.depth, self.rho_ref, self.gravity,
                                   self.sound_speed)
         count = self.rows

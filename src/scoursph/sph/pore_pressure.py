@@ -114,11 +114,15 @@ class LocalSurfacePorePressure:
         self.pore_weight = pore_weight
         self.surface = np.full(self.tops.size, np.nan)
 
-    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
-        if not free_surface_pore_pressure(s.n, s.x, s.z, s.kind, moving_kind, wall_kind,
-                                          self.x0, self.bin_width, self.half_spacing,
-                                          self.pore_weight, self.tops, self.surface, pore):
+    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> bool:
+        """Pore pressure of the live particles into ``pore``; False (and pore 0) if no column
+        holds a particle."""
+        found = free_surface_pore_pressure(s.n, s.x, s.z, s.kind, moving_kind, wall_kind,
+                                           self.x0, self.bin_width, self.half_spacing,
+                                           self.pore_weight, self.tops, self.surface, pore)
+        if not found:
             pore[:s.n] = 0.0
+        return found
 
 
 @njit(cache=True)
@@ -208,18 +212,18 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
         self.bed = np.empty(self.tops.size)
         self.at_bed = np.empty(self.tops.size)
 
-    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
-        super().update(s, moving_kind, wall_kind, pore)        # the free-surface rule
+    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> bool:
+        if not super().update(s, moving_kind, wall_kind, pore):   # the free-surface rule
+            return False
         bed_surface_water_pressure(s.n, s.x, s.z, s.p, s.kind, s.phase, wall_kind,
                                    PHASE_SEDIMENT, self.x0, self.bin_width, self.band,
                                    self.pore_weight, self.bed_top, self.pressure_sum,
                                    self.counts)
-        if np.isnan(self.surface[0]):
-            return
         pore_pressure_below_bed(s.n, s.x, s.z, s.kind, s.phase, moving_kind, PHASE_SEDIMENT,
                                 self.surface, self.x0, self.bin_width, self.pore_weight,
                                 self.bed_top, self.pressure_sum, self.counts, self.bed,
                                 self.at_bed, pore)
+        return True
 
 
 class FixedLevelPorePressure:
@@ -229,7 +233,8 @@ class FixedLevelPorePressure:
         self.level = level
         self.pore_weight = pore_weight
 
-    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> None:
+    def update(self, s, moving_kind: int, wall_kind: int, pore: np.ndarray) -> bool:
         n = s.n
         pore[:n] = self.pore_weight * np.maximum(self.level - s.z[:n], 0.0)
         pore[:n][s.kind[:n] != moving_kind] = 0.0
+        return True

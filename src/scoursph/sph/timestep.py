@@ -28,10 +28,15 @@ def rate_maxima(n, u, w, ax, az, nu, kind, moving_kind):
     return speed2 ** 0.5, acc2 ** 0.5, visc
 
 
+def acoustic_time_step(h, sound_speed, courant, max_speed):
+    """dt_acoustic = C_cfl h / (c + |v|_max) [s]."""
+    return courant * h / (sound_speed + max_speed)
+
+
 def stable_time_step(h, sound_speed, courant, max_speed, max_acceleration, max_viscosity):
     """Return (dt [s], name of the limiting constraint)."""
     limits = (
-        courant * h / (sound_speed + max_speed),
+        acoustic_time_step(h, sound_speed, courant, max_speed),
         COURANT_VISCOUS * h * h / max_viscosity if max_viscosity > 0.0 else math.inf,
         COURANT_FORCE * math.sqrt(h / max_acceleration) if max_acceleration > 0.0 else math.inf,
     )

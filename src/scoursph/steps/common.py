@@ -97,6 +97,19 @@ def split_paths(value: str) -> list[str]:
     return value.split()
 
 
+def case_rows(paths, meta: dict, scene: str, drop=("overrides",)) -> list[dict]:
+    """One row per study-case JSON (run_study_case, benchmarks/pysph_front.py): the scene,
+    the case (the file's stem), its meta from the study's config and its results, without
+    the provenance and the keys ``drop``."""
+    rows = []
+    for path in paths:
+        case = Path(path).stem
+        result = json.loads(Path(path).read_text())
+        rows.append({"scene": scene, "case": case, **meta.get(case, {}),
+                     **{k: v for k, v in result.items() if k not in ("provenance", *drop)}})
+    return rows
+
+
 def _pairs(items) -> dict:
     out = {}
     for item in items:

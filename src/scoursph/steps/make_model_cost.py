@@ -54,14 +54,13 @@ def run(inputs, outputs, params):
         tables.append(sweep_costs(scene, params.get("calls", 20)).assign(scene=spec["name"]))
     table = pd.concat(tables, ignore_index=True)
     if "speed_accuracy" in inputs:
-        study = pd.read_csv(inputs["speed_accuracy"], comment="#")
-        table = pd.concat([table, term_rows(study)], ignore_index=True)
+        terms = term_rows(pd.read_csv(inputs["speed_accuracy"], comment="#"))
+        print(terms.to_string(index=False))
+        table = pd.concat([table, terms], ignore_index=True)
     prov = common.provenance(params, list(inputs.values()))
     prov["scene"] = "\n---\n".join(f"name: {spec['name']}" for spec in params["scenes"])
     common.write_csv(table, outputs["csv"], prov, index=False)
     plot_model_cost(table[table["ns_per_particle_step"].notna()], outputs, prov, params)
-    if "speed_accuracy" in inputs:
-        print(term_rows(study).to_string(index=False))
     return table
 
 

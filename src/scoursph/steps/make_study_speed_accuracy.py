@@ -27,14 +27,8 @@ from . import common
 
 
 def dam_break_rows(paths, cases: dict) -> pd.DataFrame:
-    rows = []
-    for path in paths:
-        case = Path(path).stem
-        result = json.loads(Path(path).read_text())
-        result.pop("provenance", None)
-        rows.append({"scene": "dam_break", "case": case, **cases[case],
-                     **{k: v for k, v in result.items() if k not in ("message", "overrides")}})
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(common.case_rows(paths, cases, "dam_break",
+                                          drop=("message", "overrides")))
     table["pareto_interfoam"] = pareto_front(table["wall_time_s"], table["front_rms_interfoam"])
     table["pareto_martin_moyce"] = pareto_front(table["wall_time_s"],
                                                 table["front_rms_martin_moyce"])
@@ -76,9 +70,7 @@ def t21_rows(run_dirs, reference: str) -> pd.DataFrame:
 
 def peer_rows(paths) -> pd.DataFrame:
     """The PySPH runs (benchmarks/pysph_front.py), one JSON each."""
-    rows = [{"scene": "dam_break (PySPH)", "case": Path(p).stem,
-             **json.loads(Path(p).read_text())} for p in paths]
-    return pd.DataFrame(rows)
+    return pd.DataFrame(common.case_rows(paths, {}, "dam_break (PySPH)"))
 
 
 def run(inputs, outputs, params):

@@ -10,9 +10,7 @@ Each case is one run_study_case JSON: its class (``post.stability``), the time o
 the density error, the front error against interFoam and the wall-pressure noise; the T21
 cases (t21_cases, the same meta) their class and the bed's pressure scatter.
 """
-import json
 import sys
-from pathlib import Path
 
 import pandas as pd
 
@@ -20,22 +18,11 @@ from ..figures.studies import plot_stability
 from . import common
 
 
-def case_rows(paths, cases: dict, scene: str) -> list:
-    rows = []
-    for path in paths:
-        result = json.loads(Path(path).read_text())
-        result.pop("provenance", None)
-        case = Path(path).stem
-        rows.append({"scene": scene, "case": case, **cases[case],
-                     **{k: v for k, v in result.items() if k != "overrides"}})
-    return rows
-
-
 def run(inputs, outputs, params):
     paths = common.split_paths(inputs["cases"])
     t21_paths = common.split_paths(inputs.get("t21_cases", ""))
-    table = pd.DataFrame(case_rows(paths, params["cases"], "dam_break")
-                         + case_rows(t21_paths, params.get("t21_cases", {}), "t21_scour"))
+    table = pd.DataFrame(common.case_rows(paths, params["cases"], "dam_break")
+                         + common.case_rows(t21_paths, params.get("t21_cases", {}), "t21_scour"))
     prov = common.provenance(params, paths + t21_paths)
     common.write_csv(table, outputs["csv"], prov, index=False)
     plot_stability(table[table["scene"] == "dam_break"], table[table["scene"] == "t21_scour"],

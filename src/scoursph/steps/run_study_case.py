@@ -15,14 +15,16 @@ refused before the run (the message names the key).
 """
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 
+import pandas as pd
+
 from ..post.dam_break_accuracy import T_MAX, front_and_height_errors
-from ..post.stability import (bed_pressure_scatter, classify, density_error, pressure_noise,
-                              sensor_series)
-from ..post.surge import dam_break_series
+from ..io import read_snapshot, snapshot_count
+from ..post.stability import (bed_pressure_scatter, classify, pressure_noise, sensor_pressure,
+                              snapshot_density_error)
+from ..post.surge import surge_row
 from ..run import provenance as run_provenance
 from ..run import run_scene
 from ..scene import SceneError, load_scene
@@ -44,22 +46,28 @@ def measure_bed(run_dir: Path, params: dict) -> dict:
 
 
 def measure(run_dir: Path, params: dict) -> dict:
+    """The dam-break measures, from one pass over the snapshots."""
     if params.get("measure", "dam_break") == "bed":
         return measure_bed(run_dir, params)
     path = particles_file(run_dir)
-    width = params["column_width_m"]
-    series = dam_break_series(path, width)
+    width, rho_ref, sensor = params["column_width_m"], params["rho_ref_kg_m3"], params["sensor"]
+    rows = []
+    for k in range(snapshot_count(path)):
+        ds = read_snapshot(path, k)
+        rows.append({**surge_row(ds, width, GRAVITY),
+                     "density_error": snapshot_density_error(ds, rho_ref),
+                     "p_Pa": sensor_pressure(ds, sensor["x_wall_m"], sensor["z_from_m"],
+                                             sensor["z_to_m"])})
+    series = pd.DataFrame(rows)
     out = front_and_height_errors(series, params["reference_dir"])
     # the class reads the density error of the collapse (T <= 2.5), before any impact
-    collapse_s = T_MAX / math.sqrt(2.0 * GRAVITY / width)
-    out["density_error"] = density_error(path, params["rho_ref_kg_m3"], collapse_s)
-    out["density_error_whole_run"] = density_error(path, params["rho_ref_kg_m3"])
-    sensor = params["sensor"]
-    pressure_scale = params["rho_ref_kg_m3"] * GRAVITY * 2.0 * width     # rho g H, H = 2a
-    impact, noise = pressure_noise(sensor_series(path, sensor["x_wall_m"], sensor["z_from_m"],
-                                                 sensor["z_to_m"]), pressure_scale)
+    collapse = series["T"] <= T_MAX
+    out["density_error"] = float(series["density_error"][collapse].max())
+    out["density_error_whole_run"] = float(series["density_error"].max())
+    pressure_scale = rho_ref * GRAVITY * 2.0 * width     # rho g H, H = 2a
+    impact, noise = pressure_noise(series[["t_s", "p_Pa"]], pressure_scale)
     out.update(impact_time_s=impact, wall_pressure_noise_rho_g_H=noise,
-               reached_T=float(series["T"].max()) if len(series) else 0.0)
+               reached_T=float(series["T"].max()))
     return out
 
 
