@@ -10,6 +10,9 @@ rule run_study_case:
         step=step_module("run_study_case"),
     output:
         json="results/studies/{study}/{case}.json",
+    wildcard_constraints:
+        # the studies with cases only: PySPH's JSONs (run_pysph_case) share the path pattern
+        study="|".join(STUDY_CASES),
     params:
         overrides=lambda wc: " ".join(f"--set {shlex.quote(o)}"
                                       for o in STUDY_CASES[wc.study][wc.case][0]),
