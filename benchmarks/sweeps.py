@@ -7,9 +7,9 @@ warm-up: median of ``--calls`` calls. A pair interaction is one (i, j) entry of 
 table visited by the sweep (for the neighbour list: one entry written; its cell scan tests
 about 2.4 times as many candidates; its time includes the wall sweep's blocks). The wall sweep visits the fluid neighbours of the wall
 particles that have some. With --scene, another scene (at --dx) is timed instead, and its
-components' sweeps too (k-epsilon, granular phase), each counted over the pairs it visits
-in the rows of the non-wall particles (``pair_sweeps`` of the component; its per-particle
-hooks get no pair rate). The timing is ``scoursph.post.model_cost.sweep_costs``, as the
+components' terms too (k-epsilon in the force sweep, the granular concentration in the
+geometry sweep: the sweep with them less the sweep without), each counted over the pairs it
+visits in the rows of the non-wall particles; per-particle hooks get no pair rate. The timing is ``scoursph.post.model_cost.sweep_costs``, as the
 pipeline's model-cost table. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
 import argparse

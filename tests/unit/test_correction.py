@@ -25,7 +25,7 @@ def sweep(x, z, dx, h, u, w, min_determinant):
     volume = np.full(n, dx * dx)
     geometry_sweep(np.arange(n, dtype=np.uint32), x, z, volume, u, w, u, w, np.ones(n), nb, cnt,
                    moving, h, 0.0,
-                   min_determinant, *out.values())   # all moving: no ghost velocities
+                   min_determinant, *out.values(), None)   # all moving: no ghost velocities
     return out
 
 

@@ -7,6 +7,7 @@ import pytest
 from scoursph.scene import scene_from_dict
 from scoursph.scene.initial import initial_columns
 from scoursph.sph import rheology
+from scoursph.sph.correction import NO_CORRECTION, geometry_sweep
 from scoursph.sph.forces import force_sweep
 from scoursph.sph.granular import GranularPhase
 from scoursph.sph.model import Model, build_components, state_from_columns
@@ -90,9 +91,11 @@ def test_concentration_is_one_in_the_bed_zero_in_the_water_and_symmetric_at_the_
     x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
     n = len(x)
     conc = np.zeros(n)
-    kind = np.zeros(n, dtype=np.int8)
-    rheology.concentration_sweep(n, x, z, np.full(n, dx * dx), phase, kind, 1, 1,
-                                 nb, cnt, h, 0.0, conc)
+    zero = np.zeros(n)
+    geometry = [np.zeros(n) for _ in range(8)]     # M and grad v, not tested here
+    geometry_sweep(np.arange(n, dtype=np.uint32), x, z, np.full(n, dx * dx), zero, zero, zero,
+                   zero, np.ones(n), nb, cnt, cnt, h, 0.0, NO_CORRECTION, *geometry,
+                   (phase, 1, conc))              # no walls: every neighbour is moving
     interior = (x > 4 * dx) & (x < 20 * dx)
     interface = 0.12
     # exact (1e-14) two kernel supports (3 dx at h = 1.5 dx) away from the interface
@@ -125,7 +128,7 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     args = (every_particle_moves, x, z, zero, zero, zero, zero, zero, zero, rho,
             np.full(n, p0), mass, mass / rho, p0 / rho**2, rho - rho_ref, rho_ref,
             zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
-            0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, *out)
+            0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, *out, None)
     force_sweep(*args)
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
     scale = 2 * coef * np.ptp(rho_ref) / h

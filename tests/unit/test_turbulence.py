@@ -6,7 +6,7 @@ from scoursph.io import read_log
 from scoursph.run import run_scene
 from scoursph.scene import scene_from_dict
 from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
-from scoursph.sph.turbulence import turbulence_sweep
+from scoursph.sph.forces import force_sweep
 
 C_EPS2 = 1.92
 K0, EPS0 = 1.0e-3, 1.0e-2    # [m^2/s^2], [m^2/s^3]: decay time k0/eps0 = 0.1 s
@@ -57,9 +57,16 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     ones, zeros = np.ones(n), np.zeros(n)
     dk, deps = np.zeros(n), np.zeros(n)
     kind = np.zeros(n, dtype=np.int8)
-    turbulence_sweep(n, x, z, np.full(n, dx * dx), k, np.full(n, 1e-12), np.full(n, nu), kind,
-                     0, nb, cnt, moving, h, dx, length, ones, zeros, zeros, ones, zeros, zeros, zeros,
-                     zeros, 0.09, 1.0, 1.3, 1.44, 1.92, False, dk, deps, np.zeros(n))
+    # the k-epsilon rates ride in the force sweep: a fluid at rest, no pressure, no gravity;
+    # M = I and grad v = 0, eps = 1e-12 (no production, no dissipation to speak of)
+    volume = np.full(n, dx * dx)
+    turbulence = (k, np.full(n, 1e-12), kind, 0, zeros, zeros, zeros, zeros, 0.09, 1.0, 1.3,
+                  1.44, 1.92, False, dx, dk, deps, np.zeros(n))
+    force_sweep(np.arange(n, dtype=np.uint32), x, z, zeros, zeros, zeros, zeros, zeros, zeros,
+                np.full(n, 1000.0), zeros, 1000.0 * volume, volume, zeros, zeros,
+                np.full(n, 1000.0), np.full(n, nu), nb, cnt, moving, h, length, ones, zeros,
+                zeros, ones, 1.0, True, 0.0, 0.0, 0.0, 20.0, 0.0, 0.0, 0.0, 0.9 * dx, 0.0, zeros,
+                zeros, *(np.zeros(n) for _ in range(5)), turbulence)
     interior = (z > 3 * dx) & (z < 9 * dx)       # full kernel support in z
     expected = -nu * (2 * np.pi / length) ** 2 * (k - 1.0)
     peak = nu * (2 * np.pi / length) ** 2 * 0.5

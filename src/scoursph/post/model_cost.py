@@ -3,8 +3,11 @@
 ``sweep_costs`` builds the model of a scene, takes a few steps and times every sweep of
 ``Model.evaluate`` (and each component hook) on its own: the median of ``calls`` calls, after
 JIT warm-up, times its calls per step (2 for the sweeps of the two-stage step, the measured
-rebuild rate for the neighbour list). ``OPTIONAL_TERMS`` says which terms a scene builds
-only when it needs them, so the table can say what was left out and why.
+rebuild rate for the neighbour list). A component whose pair sums ride in a sweep of the
+model (``sweep_terms``: k-epsilon in the force sweep, the concentration in the geometry sweep)
+costs the difference between that sweep with and without its terms; the sweep's own row is
+timed without them. ``OPTIONAL_TERMS`` says which terms a scene builds only when it needs
+them, so the table can say what was left out and why.
 """
 import statistics
 import time
@@ -57,23 +60,33 @@ def sweep_costs(scene, calls: int = 20, steps: int = 20) -> pd.DataFrame:
         "walls (Adami)": (lambda: walls.wall_sweep(*m.wall_sweep_arguments), 2,
                           int(m.wall_blocks.lane_count.sum())),
     }
+    def bare(sweep):
+        return lambda: sweep(s, with_terms=False)
+
     if m.needs_geometry:
-        sweeps["geometry (renormalization, grad v)"] = (lambda: m.sweep_geometry(s), 2,
+        sweeps["geometry (renormalization, grad v)"] = (bare(m.sweep_geometry), 2,
                                                         int(count[m.geometry_ids].sum()))
-    sweeps["forces (continuity, momentum, XSPH)"] = (lambda: m.sweep_forces(s), 2, moving_pairs)
-    row_pairs = {"all": moving_pairs, "moving": int(m.moving_count[:n][~wall].sum())}
+    sweeps["forces (continuity, momentum, XSPH)"] = (bare(m.sweep_forces), 2, moving_pairs)
+    swept_by = {"geometry": (m.sweep_geometry, int(m.moving_count[:n][~wall].sum())),
+                "forces": (m.sweep_forces, moving_pairs)}
     for component in m.components:
+        name = type(component).__name__
+        if hasattr(component, "sweep_terms"):
+            sweep, pairs = swept_by[component.sweep_terms]
+            sweeps[f"{name} (in the {component.sweep_terms} sweep)"] = (
+                lambda sweep=sweep: sweep(s), 2, pairs, bare(sweep))
         for hook in ("save_step_start", "after_geometry", "viscosity", "after_forces",
                      "advance", "end_of_step"):
             if hasattr(component, hook):
                 per_step = 1 if hook in ("save_step_start", "end_of_step") else 2
-                pairs = row_pairs.get(getattr(component, "pair_sweeps", {}).get(hook), 0)
-                sweeps[f"{type(component).__name__}.{hook}"] = (
+                sweeps[f"{name}.{hook}"] = (
                     lambda c=component, k=hook: getattr(c, k)(m, s) if k != "advance"
-                    else c.advance(m, s, 0.0), per_step, pairs)
+                    else c.advance(m, s, 0.0), per_step, 0)
     rows = []
-    for name, (function, per_step, pairs) in sweeps.items():
+    for name, (function, per_step, pairs, *without) in sweeps.items():
         seconds = median_s(function, calls)
+        if without:     # the cost of a component's terms in a model sweep
+            seconds -= median_s(without[0], calls)
         rows.append({"sweep": name, "ms_per_call": 1e3 * seconds, "calls_per_step": per_step,
                      "ns_per_particle_step": 1e9 * seconds * per_step / n,
                      "share_of_step": seconds * per_step / step_s, "pairs": pairs,

@@ -10,6 +10,7 @@ from numba import njit, prange
 
 from .kernel import wendland_c2_dw_over_r
 from .neighbours import pair_offset
+from .rheology import concentration_weights
 
 # det(A) is 1 for a full support and about 0.25 on a flat free surface (each diagonal entry
 # about 1/2). Particles below the threshold (the surface row, the tip of a thin sheet) keep
@@ -41,8 +42,9 @@ def corrected(i, gx, gz, m11, m12, m21, m22):
 @njit(parallel=True, cache=True, fastmath=True)
 def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbours, count,
                    moving_count, h, period_x, min_determinant, m11, m12, m21, m22,
-                   dudx, dudz, dwdx, dwdz):
-    """Renormalization matrix M_i and corrected velocity gradient for the particles ``ids``.
+                   dudx, dudz, dwdx, dwdz, concentration):
+    """Renormalization matrix M_i and corrected velocity gradient for the particles ``ids``,
+    and with ``concentration`` the granular concentration (Eq. 3).
 
     ids (unsigned, as ``forces.force_sweep``'s moving_ids): the moving particles and the wall
     particles with a moving neighbour, the only walls whose M and ghost-velocity gradient a
@@ -51,10 +53,18 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
 
     volume = m / rho [m^2]; the gradient sees the velocity u, w of moving particles
     (fluid_flag 1) and the ghost velocity u_grad, w_grad of wall particles (``walls``) [m/s],
-    told apart by their place in the neighbour row (moving neighbours first). Where
-    det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch it off).
-    Writes M (dimensionless) and grad v [1/s].
+    told apart by their place in the neighbour row (moving neighbours first). Where det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch
+    it off). Writes M (dimensionless) and grad v [1/s].
+
+    concentration: None, or (phase, granular phase, conc) of
+    ``granular.GranularPhase.geometry_terms``: the sums of Eq. 3 over the moving neighbours
+    (``rheology.concentration_weights``) ride in this loop, which already has r for the kernel
+    (in their own sweep they cost 14 % of a T21 step at 2.5k particles). conc [-] is written
+    for every particle of ``ids``, 0 on walls. Numba compiles one version per argument type;
+    the version for None has no concentration terms.
     """
+    if concentration is not None:
+        phase, granular_phase, conc = concentration
     for t in prange(ids.size):
         i = ids[t]
         moving = fluid_flag[i] != 0.0
@@ -68,10 +78,14 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
         gu_z = 0.0
         gw_x = 0.0
         gw_z = 0.0
+        if concentration is not None:
+            granular = 0.0
+            material = 0.0
         for k in range(count[i]):
             j = neighbours[i, k]
             dx, dz = pair_offset(x, z, i, j, period_x)
-            f = wendland_c2_dw_over_r((dx * dx + dz * dz) ** 0.5, h) * volume[j]
+            r = (dx * dx + dz * dz) ** 0.5
+            f = wendland_c2_dw_over_r(r, h) * volume[j]
             gx = f * dx            # V_j grad W_ij; no support test: zero beyond 2h
             gz = f * dz
             # (x_j - x_i) = -(dx, dz)
@@ -87,6 +101,11 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
             gu_z += du * gz
             gw_x += dw * gx
             gw_z += dw * gz
+            if concentration is not None:     # walls are not material: weight 0
+                weight, granular_weight = concentration_weights(
+                    0.0 if wall_j else volume[j], r, h, phase[j], granular_phase)
+                material += weight
+                granular += granular_weight
         det = a11 * a22 - a12 * a21
         if det > min_determinant:
             # M = (A^T)^-1 = (A^-1)^T
@@ -108,3 +127,5 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
         dudz[i] = b21 * gu_x + b22 * gu_z
         dwdx[i] = b11 * gw_x + b12 * gw_z
         dwdz[i] = b21 * gw_x + b22 * gw_z
+        if concentration is not None:
+            conc[i] = granular / material if moving and material > 0.0 else 0.0

@@ -69,6 +69,7 @@ from numba import njit, prange
 from .correction import matrix_of, renormalized
 from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
+from .turbulence import diffusion_weight, turbulence_rates, wall_distance
 
 CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacings
 
@@ -100,8 +101,9 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
                 alpha, xsph_coef, contact_radius, contact_coef, wall_nx, wall_nz,
-                ax, az, drho, xsph_u, xsph_w):
-    """Rates of change of the non-wall particles ``moving_ids`` (paper's method).
+                ax, az, drho, xsph_u, xsph_w, turbulence):
+    """Rates of change of the non-wall particles ``moving_ids`` (paper's method), and with
+    ``turbulence`` those of k and epsilon (Eq. 2).
 
     The loop runs over the moving particles' indices, not over 0..n-1 skipping walls: numba
     splits a prange into equal index ranges, and the walls are not spread evenly along the
@@ -128,11 +130,25 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
     kernel support 2h need no test either: the kernel and its gradient are exactly zero
     there, so every term of the pair is (a `continue` on r >= 2h made the sweep 1.39x / 1.41x
     slower on 1 / 2 threads, 97k particles, same-process A/B; results equal to 6e-16).
+
+    turbulence: None, or the tuple of ``turbulence.KEpsilonTurbulence.force_terms`` (k, eps,
+    kind, fluid kind, the velocity gradient, the constants of Eq. 2, the wall function's
+    switch and dx, and the outputs dk, deps, wall_y). Numba compiles one version per argument
+    type and drops the ``turbulence is not None`` branches from the version for None, so a
+    scene without turbulence runs the force sweep alone. With it, the diffusion and Shepard
+    sums of Eq. 2 reuse this loop's kernel, renormalized gradient and 1 / (r^2 + 0.01 h^2)
+    (in their own sweep they cost 22 % of a T21 step at 2.5k particles, most of it that
+    recomputation). The fluid particles get dk, deps and wall_y; the other moving ones
+    (buffers) dk = deps = 0.
     """
     eps2 = 0.01 * h * h
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
     viscosity_scale = alpha * sound_speed * h
+    if turbulence is not None:
+        (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
+         c_eps2, wall_function, dx_lattice, dk, deps, wall_y) = turbulence
+        w0 = wendland_c2(0.0, h)
     for t in prange(moving_ids.size):
         i = moving_ids[t]
         # per-particle values, loaded once (the compiler cannot hoist them past the writes)
@@ -152,8 +168,15 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
         rate = 0.0
         smooth_u = 0.0
         smooth_w = 0.0
-        for k in range(moving_count[i]):          # moving neighbours
-            j = neighbours[i, k]
+        if turbulence is not None:
+            k_i = k[i]
+            eps_i = eps[i]
+            diffusion_k = 0.0
+            diffusion_eps = 0.0
+            eps_sum = volume[i] * eps_i * w0      # the Shepard sum of <eps>, self term first
+            shepard = volume[i] * w0
+        for m in range(moving_count[i]):          # moving neighbours
+            j = neighbours[i, m]
             dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
             cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
             mass_j = mass[j]
@@ -177,11 +200,19 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
             excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
             rate += (diffusion_coef * 2.0 * (excess - hydrostatic)
                      * (-f * r2) * inv_r2 * volume[j])
-            weight = mass_j * inv_rho_mean * wendland_c2(r, h)
+            kernel = wendland_c2(r, h)
+            weight = mass_j * inv_rho_mean * kernel
             smooth_u -= du * weight
             smooth_w -= dw * weight
-        for k in range(moving_count[i], count[i]):  # wall neighbours
-            j = neighbours[i, k]
+            if turbulence is not None:
+                diffusion = diffusion_weight(volume[j], nu_i, nu[j], dx, dz, cgx, cgz, inv_r2)
+                diffusion_k += diffusion * (k_i - k[j])
+                diffusion_eps += diffusion * (eps_i - eps[j])
+                shepard_j = volume[j] * kernel
+                eps_sum += eps[j] * shepard_j
+                shepard += shepard_j
+        for m in range(moving_count[i], count[i]):  # wall neighbours
+            j = neighbours[i, m]
             dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
             cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
             mass_j = mass[j]
@@ -221,6 +252,16 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
         drho[i] = rate
         xsph_u[i] = xsph_coef * smooth_u
         xsph_w[i] = xsph_coef * smooth_w
+        if turbulence is not None:
+            if kind[i] == fluid_kind:
+                dk[i], deps[i] = turbulence_rates(
+                    k_i, eps_i, dudx[i], dudz[i], dwdx[i], dwdz[i], diffusion_k, diffusion_eps,
+                    eps_sum / shepard, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2)
+                wall_y[i] = (wall_distance(i, x, z, neighbours, moving_count, count, period_x,
+                                           h, dx_lattice) if wall_function else 1.0e300)
+            else:
+                dk[i] = 0.0
+                deps[i] = 0.0
 
 
 @njit(parallel=True, cache=True)

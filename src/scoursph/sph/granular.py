@@ -4,7 +4,7 @@ Built by ``model.build_components`` for a scene with a sediment material; its ho
 model's evaluation (``rheology`` holds the compiled sweeps and the equations):
 
     save_step_start: pore pressure under the local free surface (``pore_pressure``)
-    after_geometry: concentration c_i (Eq. 3)
+    geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
     viscosity:      Eq. 6 blend of the viscosity found (molecular + eddy, set by the
                     turbulence component if any) with Eqs. 4 and 5
     after_forces:   freeze unyielded bed particles
@@ -23,8 +23,8 @@ class GranularPhase:
     """Sediment as a viscoplastic continuum with concentration-blended viscosity (Eqs. 3-6)."""
 
     needs_velocity_gradient = True
-    # the hooks that sweep neighbour pairs, and which part of each row they visit
-    pair_sweeps = {"after_geometry": "moving"}
+    # its pair sums ride in the geometry sweep's loop (``geometry_terms``)
+    sweep_terms = "geometry"
 
     def __init__(self, scene):
         prm = scene.sediment
@@ -72,11 +72,10 @@ class GranularPhase:
     def initialise(self, model, s) -> None:
         self.save_step_start(model, s)
 
-    def after_geometry(self, model, s) -> None:
-        self._ensure_capacity(s.capacity)
-        rheology.concentration_sweep(s.n, s.x, s.z, model.volume, s.phase, s.kind,
-                                     PHASE_SEDIMENT, KIND_WALL, model.neighbours, model.moving_count,
-                                     model.h, model.period_x, s.conc)
+    def geometry_terms(self, model, s):
+        """The ``concentration`` argument of ``correction.geometry_sweep``, which writes the
+        concentration c of Eq. 3 into s.conc."""
+        return s.phase, PHASE_SEDIMENT, s.conc
 
     def viscosity(self, model, s) -> None:
         rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w, s.p, self.pore,

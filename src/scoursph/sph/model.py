@@ -3,10 +3,12 @@
 ``Model.evaluate`` computes the rates of change of the current state; ``Model.step`` advances
 one time step with the two-stage integrator. Both read top to bottom as the algorithm:
 
-    neighbour list -> equation of state -> walls -> geometry sweep (M_i, grad v)
-    -> [component sweeps after geometry, e.g. concentration]
+    neighbour list -> equation of state -> walls
+    -> geometry sweep (M_i, grad v; [the concentration of Eq. 3])
+    -> [component work after geometry]
     -> viscosity (molecular, then each component: eddy viscosity, granular blend)
-    -> force sweep (continuity, momentum, XSPH) -> [component rates, e.g. k and epsilon]
+    -> force sweep (continuity, momentum, XSPH; [the rates of k and epsilon, Eq. 2])
+    -> [component work after the forces, e.g. freezing]
 
 A model holds only what its scene needs: optional physics are *components* (objects with the
 hooks below) built from the scene by ``build_components``; a scene that declares no turbulence
@@ -15,8 +17,12 @@ has no turbulence component and runs no k-epsilon work at all.
 Component hooks (all optional): ``initialise(model, s)``, ``after_geometry(model, s)``,
 ``viscosity(model, s)``, ``after_forces(model, s)``, ``save_step_start(model, s)``,
 ``advance(model, s, fraction_dt)``, ``end_of_step(model, s)`` (add or remove particles),
-``log_fields(model, s) -> dict``. ``pair_sweeps`` names the hooks that sweep neighbour pairs
-and which part of each row they visit ("all" or "moving"), for ``benchmarks/sweeps.py``.
+``log_fields(model, s) -> dict``.
+
+A component whose pair sums visit the same neighbours as a sweep of the model rides in that
+sweep's loop instead of a sweep of its own: it has ``geometry_terms(model, s)`` or
+``force_terms(model, s)``, returning the extra argument of ``correction.geometry_sweep`` or
+``forces.force_sweep``, and names the sweep in ``sweep_terms`` ("geometry" or "forces").
 """
 import math
 
@@ -126,6 +132,8 @@ class Model:
         self.needs_geometry = (renormalize or self.stress_divergence
                                or any(getattr(c, "needs_velocity_gradient", False)
                                       for c in self.components))
+        self.geometry_terms = self._terms_of("geometry_terms")
+        self.force_terms = self._terms_of("force_terms")
         self.steps_done = 0
         self.last_dt = 0.0       # [s], read by end-of-step hooks (the tailgate's clock)
         self.running_dt = 0.0    # [s], running mean of dt over about DT_MEMORY_STEPS steps
@@ -143,6 +151,13 @@ class Model:
                                self.h, self.period_x, s.wall_nx, s.wall_nz)
         for hook in self._hooks("initialise"):
             hook(self, s)
+
+    def _terms_of(self, name):
+        """The one component hook that gives the extra argument of a sweep, or None."""
+        hooks = [getattr(c, name) for c in self.components if hasattr(c, name)]
+        if len(hooks) > 1:
+            raise ValueError(f"two components add {name} to the same sweep")
+        return hooks[0] if hooks else None
 
     def _hooks(self, name):
         """The components' bound hooks of one name, in component order (found once per name:
@@ -219,17 +234,22 @@ class Model:
         forces.pair_inputs(n, s.mass, s.rho, s.p, s.rho_ref, s.kind, KIND_WALL, self.volume,
                            self.p_over_rho2, self.density_excess, self.fluid_flag)
 
-    def sweep_geometry(self, s: ParticleState) -> None:
-        """Renormalization matrices and the corrected velocity gradient, if anything needs them."""
+    def sweep_geometry(self, s: ParticleState, with_terms: bool = True) -> None:
+        """Renormalization matrices and the corrected velocity gradient, if anything needs them,
+        and the components' geometry terms (``with_terms`` False leaves them out: the cost
+        table times the sweep both ways)."""
         if self.needs_geometry:
+            terms = self.geometry_terms(self, s) if with_terms and self.geometry_terms else None
             geometry_sweep(self.geometry_ids, s.x, s.z, self.volume, s.u, s.w, s.u_grad, s.w_grad,
                            self.fluid_flag, self.neighbours, self.count, self.moving_count,
                            self.h, self.period_x, self.min_determinant,
-                           s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz)
+                           s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz, terms)
 
-    def sweep_forces(self, s: ParticleState) -> None:
-        """Continuity, momentum and XSPH (``forces.force_sweep``) with the current nu."""
+    def sweep_forces(self, s: ParticleState, with_terms: bool = True) -> None:
+        """Continuity, momentum and XSPH (``forces.force_sweep``) with the current nu, and the
+        components' force terms (``with_terms`` as in ``sweep_geometry``)."""
         n = s.n
+        terms = self.force_terms(self, s) if with_terms and self.force_terms else None
         forces.force_sweep(self.moving_ids, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror,
                            s.w_mirror, s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
                            self.density_excess, s.rho_ref, s.nu,
@@ -239,7 +259,7 @@ class Model:
                            self.sound_speed, self.diffusion_coef,
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
                            self.contact_radius, self.contact_coef, s.wall_nx, s.wall_nz,
-                           s.ax, s.az, s.drho, s.xsph_u, s.xsph_w)
+                           s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, terms)
         if self.stress_divergence:
             forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
             forces.stress_divergence_sweep(n, s.x, s.z, self.volume, self.fluid_flag,

@@ -30,7 +30,6 @@ import math
 from numba import njit, prange
 
 from .kernel import wendland_c2
-from .neighbours import pair_offset
 
 
 @njit(inline="always", cache=True)
@@ -75,26 +74,13 @@ def blended_viscosity(c, eddy, eta_s, eta_mc, c1, c2, c3):
     return eta_mc
 
 
-@njit(parallel=True, cache=True, fastmath=True)
-def concentration_sweep(n, x, z, volume, phase, kind, granular_phase, wall_kind,
-                        neighbours, moving_count, h, period_x, conc):
-    """Eq. 3 for particles 0..n-1: c_i = sum_granular V_j W_ij / sum_all V_j W_ij [-]
-    (the kernel renormalized by its Shepard sum; over the moving neighbours, listed first in
-    each row, so wall particles are left out; 0 on walls)."""
-    for i in prange(n):
-        if kind[i] == wall_kind:
-            conc[i] = 0.0
-            continue
-        granular = 0.0
-        total = 0.0
-        for k in range(moving_count[i]):
-            j = neighbours[i, k]
-            dx, dz = pair_offset(x, z, i, j, period_x)
-            weight = volume[j] * wendland_c2((dx * dx + dz * dz) ** 0.5, h)
-            total += weight
-            if phase[j] == granular_phase:
-                granular += weight
-        conc[i] = granular / total if total > 0.0 else 0.0
+@njit(inline="always", cache=True)
+def concentration_weights(volume_j, r, h, phase_j, granular_phase):
+    """One neighbour's terms of Eq. 3: (V_j W_ij, V_j W_ij if j is granular else 0) [m^2 /
+    m^2 = -], summed over the moving neighbours of i (walls are not material) by
+    ``correction.geometry_sweep``, which divides the second sum by the first."""
+    weight = volume_j * wendland_c2(r, h)
+    return weight, weight if phase_j == granular_phase else 0.0
 
 
 @njit(parallel=True, cache=True)

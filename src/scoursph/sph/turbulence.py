@@ -31,13 +31,18 @@ at the log-layer value c_mu^(3/4) k^(3/2) / (kappa y) after every integrator sta
 that value only inside the rates, and not in the state, drove eps to its floor and nu_t to
 1e120 under the hydraulic jump's impinging jet within 0.17 s.) This is the standard high-Reynolds treatment
 (Launder & Spalding 1974) and what the paper's resolution allows.
+
+The pair sums of Eq. 2 (diffusion and <eps>) visit the same neighbours as the force sweep and
+need its kernel, renormalized gradient and 1 / (r^2 + 0.01 h^2): they run inside its loop
+(``forces.force_sweep`` with the ``turbulence`` argument of ``KEpsilonTurbulence.force_terms``),
+built from ``diffusion_weight``, ``turbulence_rates`` and ``wall_distance`` here. A scene
+without turbulence passes None and gets a force sweep compiled without them.
 """
 import numpy as np
 from numba import njit, prange
 
-from .correction import matrix_of, renormalized
-from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
+from .state import KIND_FLUID
 
 K_MIN = 1.0e-10     # [m^2/s^2]
 EPS_MIN = 1.0e-10   # [m^2/s^3]
@@ -61,61 +66,42 @@ def eddy_viscosity(n, k, eps, c_mu, kind, moving_kind, nu):
             nu[i] += c_mu * k[i] * k[i] / eps[i]
 
 
-@njit(parallel=True, cache=True, fastmath=True)
-def turbulence_sweep(n, x, z, volume, k, eps, nu, kind, moving_kind, neighbours, count,
-                     moving_count, h, dx_lattice, period_x, m11, m12, m21, m22,
-                     dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2,
-                     wall_function, dk, deps, wall_y):
-    """Rates Dk/Dt [m^2/s^3] and Deps/Dt [m^2/s^4] of Eq. 2 for moving particles 0..n-1, and
-    wall_y, the distance to the nearest wall surface within 2h [m] (1e300 if none).
+@njit(inline="always", cache=True)
+def diffusion_weight(volume_j, nu_i, nu_j, dx, dz, cgx, cgz, inv_r2):
+    """Pair weight of the diffusion terms of Eq. 2, V_j (nu_i + nu_j) x_ij . grad^ W_ij /
+    (r^2 + 0.01 h^2) [m^2/s]: sum_j weight (k_i - k_j) is sigma_k div(nu / sigma_k grad k)_i.
+    (cgx, cgz) = grad^ W_ij [1/m^3], inv_r2 = 1 / (r^2 + 0.01 h^2) [1/m^2]."""
+    return volume_j * (nu_i + nu_j) * (dx * cgx + dz * cgz) * inv_r2
 
-    The diffusion and smoothing sums run over the moving neighbours, listed first in each row
-    (moving_count of them, ``build_neighbour_list``), the wall distance over the rest."""
-    eps2 = 0.01 * h * h
-    w0 = wendland_c2(0.0, h)
-    for i in prange(n):
-        if kind[i] != moving_kind:
-            dk[i] = 0.0
-            deps[i] = 0.0
-            continue
-        diff_k = 0.0
-        diff_e = 0.0
-        k_i = k[i]
-        eps_i = eps[i]
-        nu_i = nu[i]
-        a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
-        eps_sum = volume[i] * eps_i * w0
-        weight = volume[i] * w0
-        for m in range(moving_count[i]):
-            j = neighbours[i, m]
-            dx, dz = pair_offset(x, z, i, j, period_x)
-            r2 = dx * dx + dz * dz
-            r = r2 ** 0.5
-            f = wendland_c2_dw_over_r(r, h)
-            cgx, cgz = renormalized(a11, a12, a21, a22, f * dx, f * dz)
-            lap = volume[j] * (nu_i + nu[j]) * (dx * cgx + dz * cgz) / (r2 + eps2)
-            diff_k += lap * (k_i - k[j])
-            diff_e += lap * (eps_i - eps[j])
-            wij = volume[j] * wendland_c2(r, h)
-            eps_sum += eps[j] * wij
-            weight += wij
-        strain2 = (2.0 * dudx[i] * dudx[i] + 2.0 * dwdz[i] * dwdz[i]
-                   + (dudz[i] + dwdx[i]) * (dudz[i] + dwdx[i]))
-        nu_t = c_mu * k_i * k_i / eps_i
-        production = nu_t * strain2
-        wall_y[i] = 1.0e300
-        if wall_function:
-            # a separate pass: a min-reduction in the loop above stops it vectorising
-            wall_distance = 1.0e300
-            for m in range(moving_count[i], count[i]):      # the wall neighbours
-                dx, dz = pair_offset(x, z, i, neighbours[i, m], period_x)
-                wall_distance = min(wall_distance, (dx * dx + dz * dz) ** 0.5)
-            if wall_distance < 2.0 * h:
-                wall_y[i] = max(wall_distance - 0.5 * dx_lattice, 0.5 * dx_lattice)
-        smoothed = eps_sum / weight
-        dk[i] = production + diff_k / sigma_k - eps_i
-        deps[i] = (c_eps1 * eps_i / k_i * production + diff_e / sigma_eps
-                   - c_eps2 * eps_i / k_i * smoothed)
+
+@njit(inline="always", cache=True)
+def turbulence_rates(k_i, eps_i, dudx, dudz, dwdx, dwdz, diffusion_k, diffusion_eps,
+                     smoothed_eps, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2):
+    """Dk/Dt [m^2/s^3] and Deps/Dt [m^2/s^4] of Eq. 2 for one particle, from its velocity
+    gradient [1/s], the sums of ``diffusion_weight`` times (k_i - k_j) and (eps_i - eps_j)
+    over its moving neighbours, and the Shepard average <eps> [m^2/s^3]."""
+    strain2 = (2.0 * dudx * dudx + 2.0 * dwdz * dwdz + (dudz + dwdx) * (dudz + dwdx))
+    nu_t = c_mu * k_i * k_i / eps_i
+    production = nu_t * strain2
+    dk = production + diffusion_k / sigma_k - eps_i
+    deps = (c_eps1 * eps_i / k_i * production + diffusion_eps / sigma_eps
+            - c_eps2 * eps_i / k_i * smoothed_eps)
+    return dk, deps
+
+
+@njit(inline="always", cache=True)
+def wall_distance(i, x, z, neighbours, moving_count, count, period_x, h, dx_lattice):
+    """Distance y of particle i to the nearest wall surface within 2h, the wall neighbour's
+    centre distance minus dx/2 and at least dx/2 [m]; 1e300 if no wall particle is that near.
+    (Its own pass over the row's wall part: a min-reduction in the sums' loop stops that
+    loop vectorising.)"""
+    nearest = 1.0e300
+    for m in range(moving_count[i], count[i]):
+        dx, dz = pair_offset(x, z, i, neighbours[i, m], period_x)
+        nearest = min(nearest, (dx * dx + dz * dz) ** 0.5)
+    if nearest < 2.0 * h:
+        return max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
+    return 1.0e300
 
 
 @njit(parallel=True, cache=True)
@@ -138,8 +124,8 @@ class KEpsilonTurbulence:
     """Model component: eddy viscosity of the water and transport of k and epsilon."""
 
     needs_velocity_gradient = True
-    # the hooks that sweep neighbour pairs, and which part of each row they visit
-    pair_sweeps = {"after_forces": "all"}
+    # its pair sums ride in the force sweep's loop (``force_terms``)
+    sweep_terms = "forces"
 
     def __init__(self, options: dict, dx: float, water_depth: float):
         self.c = {**DEFAULTS, **options}
@@ -164,14 +150,13 @@ class KEpsilonTurbulence:
     def viscosity(self, model, s):
         eddy_viscosity(s.n, s.k, s.eps, self.c["c_mu"], s.kind, 0, s.nu)
 
-    def after_forces(self, model, s):
+    def force_terms(self, model, s):
+        """The arrays and constants of Eq. 2 that ``forces.force_sweep`` takes as its
+        ``turbulence`` argument: it writes dk, deps and wall_y of the fluid particles."""
         c = self.c
-        turbulence_sweep(s.n, s.x, s.z, model.volume, s.k, s.eps, s.nu, s.kind, 0,
-                         model.neighbours, model.count, model.moving_count, model.h, self.dx,
-                         model.period_x,
-                         s.m11, s.m12, s.m21, s.m22, s.dudx, s.dudz, s.dwdx, s.dwdz,
-                         c["c_mu"], c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
-                         bool(c["wall_function"]), s.dk, s.deps, s.wall_y)
+        return (s.k, s.eps, s.kind, KIND_FLUID, s.dudx, s.dudz, s.dwdx, s.dwdz, c["c_mu"],
+                c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
+                bool(c["wall_function"]), self.dx, s.dk, s.deps, s.wall_y)
 
     def save_step_start(self, model, s):
         n = s.n
