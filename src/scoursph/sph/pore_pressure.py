@@ -81,25 +81,31 @@ def surface_from_tops(tops, half_spacing, surface):
     return True
 
 
+@njit(inline="always", cache=True)
+def column_value(x, x0, bin_width, values):
+    """A per-column value at x [m], linear between column centres and held beyond the end
+    centres (np.interp over the centres)."""
+    nb = values.shape[0]
+    s = (x - x0) / bin_width - 0.5
+    b = int(np.floor(s))
+    if b < 0:
+        return values[0]
+    if b >= nb - 1:
+        return values[nb - 1]
+    f = s - b
+    return (1.0 - f) * values[b] + f * values[b + 1]
+
+
 @njit(cache=True)
 def pore_pressure_below(n, x, z, kind, moving_kind, surface, x0, bin_width, pore_weight,
                         pore):
     """pore[i] = pore_weight max(eta(x_i) - z_i, 0) [Pa] for moving particles, eta linearly
     interpolated between column centres (pore_weight = rho_w |g| [Pa/m])."""
-    nb = surface.shape[0]
     for i in range(n):
         if kind[i] != moving_kind:
             pore[i] = 0.0
             continue
-        s = (x[i] - x0) / bin_width - 0.5
-        b = int(np.floor(s))
-        if b < 0:
-            eta = surface[0]
-        elif b >= nb - 1:
-            eta = surface[nb - 1]
-        else:
-            f = s - b
-            eta = (1.0 - f) * surface[b] + f * surface[b + 1]
+        eta = column_value(x[i], x0, bin_width, surface)
         pore[i] = pore_weight * max(eta - z[i], 0.0)
 
 
@@ -178,14 +184,10 @@ def pore_pressure_below_bed(n, x, z, kind, phase, moving_kind, sediment_phase, s
             at_bed[b] = pressure_sum[b] / counts[b]
         else:    # the free-surface value at the bed where no water particle lies on it
             at_bed[b] = pore_weight * max(surface[b] - bed[b], 0.0)
-    centres = x0 + (np.arange(nb) + 0.5) * bin_width
-    below = np.flatnonzero((kind[:n] == moving_kind) & (phase[:n] == sediment_phase))
-    xs = x[below]
-    water_pressure = np.interp(xs, centres, at_bed)
-    bed_level = np.interp(xs, centres, bed)
-    for t in range(below.size):
-        i = below[t]
-        pore[i] = water_pressure[t] + pore_weight * (bed_level[t] - z[i])
+    for i in range(n):          # in place: no work arrays allocated per step
+        if kind[i] == moving_kind and phase[i] == sediment_phase:
+            pore[i] = (column_value(x[i], x0, bin_width, at_bed)
+                       + pore_weight * (column_value(x[i], x0, bin_width, bed) - z[i]))
 
 
 class BedSurfacePorePressure(LocalSurfacePorePressure):

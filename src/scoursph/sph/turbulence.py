@@ -113,11 +113,13 @@ def advance_turbulence(n, fraction_dt, kind, moving_kind, k, eps, k_old, eps_old
     c_mu34 = c_mu ** 0.75
     for i in prange(n):
         if kind[i] == moving_kind:
-            k[i] = max(k_old[i] + fraction_dt * dk[i], K_MIN)
-            eps[i] = max(eps_old[i] + fraction_dt * deps[i], EPS_MIN,
-                         c_mu34 * k[i] ** 1.5 / max_length)
+            k_i = max(k_old[i] + fraction_dt * dk[i], K_MIN)
+            scale = c_mu34 * k_i * k_i ** 0.5       # c_mu^(3/4) k^(3/2) [m^3/s^3]
+            eps_i = max(eps_old[i] + fraction_dt * deps[i], EPS_MIN, scale / max_length)
             if wall_y[i] < 1.0e299:
-                eps[i] = max(eps[i], c_mu ** 0.75 * k[i] ** 1.5 / (KARMAN * wall_y[i]))
+                eps_i = max(eps_i, scale / (KARMAN * wall_y[i]))
+            k[i] = k_i
+            eps[i] = eps_i
 
 
 class KEpsilonTurbulence:
