@@ -125,7 +125,7 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     coef = 0.1 * h * c
     out = [np.zeros(n) for _ in range(5)]
     every_particle_moves = np.arange(n, dtype=np.uint32)
-    args = (every_particle_moves, x, z, zero, zero, zero, zero, zero, zero, rho,
+    args = (every_particle_moves, np.array([0, n]), x, z, zero, zero, zero, zero, zero, zero, rho,
             np.full(n, p0), mass, mass / rho, p0 / rho**2, rho - rho_ref, rho_ref,
             zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
             0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, *out, None)

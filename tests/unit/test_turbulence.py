@@ -62,7 +62,7 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     volume = np.full(n, dx * dx)
     turbulence = (k, np.full(n, 1e-12), kind, 0, zeros, zeros, zeros, zeros, 0.09, 1.0, 1.3,
                   1.44, 1.92, False, dx, dk, deps, np.zeros(n))
-    force_sweep(np.arange(n, dtype=np.uint32), x, z, zeros, zeros, zeros, zeros, zeros, zeros,
+    force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zeros, zeros, zeros, zeros, zeros, zeros,
                 np.full(n, 1000.0), zeros, 1000.0 * volume, volume, zeros, zeros,
                 np.full(n, 1000.0), np.full(n, nu), nb, cnt, moving, h, length, ones, zeros,
                 zeros, ones, 1.0, True, 0.0, 0.0, 0.0, 20.0, 0.0, 0.0, 0.0, 0.9 * dx, 0.0, zeros,

@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from scoursph.sph.kernel import wendland_c2
-from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
-from scoursph.sph.walls import WALL_BLOCK, balanced_parts, wall_blocks, wall_normals, wall_sweep
+from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table, balanced_parts,
+                                     build_neighbour_list)
+from scoursph.sph.walls import WALL_BLOCK, wall_blocks, wall_normals, wall_sweep
 
 WALL, FLUID = 1, 0
 H, RHO0, C = 0.015, 1000.0, 20.0
@@ -73,13 +74,13 @@ def test_blocked_wall_sweep_equals_direct_sum(period):
 
 
 def test_balanced_parts_split_the_work_evenly():
-    width = np.array([1] * 30 + [9] * 30)           # shallow walls first, as under a bed
-    bounds = balanced_parts(width, 2)
-    work = [int((width[a:b] + 2).sum()) for a, b in zip(bounds[:-1], bounds[1:])]
+    work_per_block = np.array([1] * 30 + [9] * 30) + 2    # shallow walls first, as under a bed
+    bounds = balanced_parts(work_per_block, 2)
+    work = [int(work_per_block[a:b].sum()) for a, b in zip(bounds[:-1], bounds[1:])]
     assert bounds[0] == 0 and bounds[-1] == 60
     assert abs(work[0] - work[1]) <= 11              # within one block (at most 9 + 2)
-    assert list(balanced_parts(width, 1)) == [0, 60]
-    assert np.all(np.diff(balanced_parts(width[:3], 8)) >= 0)   # more parts than blocks
+    assert list(balanced_parts(work_per_block, 1)) == [0, 60]
+    assert np.all(np.diff(balanced_parts(work_per_block[:3], 8)) >= 0)   # more parts than blocks
 
 
 def test_wall_normals_of_a_corner():

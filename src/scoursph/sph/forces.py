@@ -96,7 +96,7 @@ def viscous_coefficient(mass_j, inv_rho_mean, nu_i, nu_j, a11, a12, a21, a22, m1
 
 
 @njit(parallel=True, cache=True, fastmath=True)
-def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
+def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
                 volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
@@ -109,7 +109,9 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
     splits a prange into equal index ranges, and the walls are not spread evenly along the
     cell-sorted order (at 12.5k dam-break particles, the first half of 0..n-1 held 46 % of
     the pairs; the halves of moving_ids hold 50.3 %: 1.09-1.12x on 2 threads there, 1.01-1.02x
-    at 97k). moving_ids is unsigned (uint32), else every use of i pays numba's negative-index
+    at 97k). ``parts`` splits moving_ids into one run per thread of about equal neighbour
+    entries (``neighbours.balanced_parts``): in T21 the sand bed's full rows come first.
+    moving_ids is unsigned (uint32), else every use of i pays numba's negative-index
     wraparound. Wall particles' rates are never written: they keep their allocated zeros, and
     every reader (integrator, time step, freezing rule) skips walls.
 
@@ -149,119 +151,120 @@ def force_sweep(moving_ids, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho,
         (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
          c_eps2, wall_function, dx_lattice, dk, deps, wall_y) = turbulence
         w0 = wendland_c2(0.0, h)
-    for t in prange(moving_ids.size):
-        i = moving_ids[t]
-        # per-particle values, loaded once (the compiler cannot hoist them past the writes)
-        u_i = u[i]
-        w_i = w[i]
-        rho_i = rho[i]
-        nu_i = nu[i]
-        excess_i = density_excess[i]
-        a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
-        p_over_rho2_i = p_over_rho2[i]
-        hydrostatic_i = rho_ref[i] * inv_c2
-        p_i = p[i]
-        inv_rho_i2 = 1.0 / (rho_i * rho_i)
-        wall_side_i = (max(p_i, 0.0) if walls_only_push else p_i) * inv_rho_i2
-        acc_x = 0.0
-        acc_z = 0.0
-        rate = 0.0
-        smooth_u = 0.0
-        smooth_w = 0.0
-        if turbulence is not None:
-            k_i = k[i]
-            eps_i = eps[i]
-            diffusion_k = 0.0
-            diffusion_eps = 0.0
-            eps_sum = volume[i] * eps_i * w0      # the Shepard sum of <eps>, self term first
-            shepard = volume[i] * w0
-        for m in range(moving_count[i]):          # moving neighbours
-            j = neighbours[i, m]
-            dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
-            cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
-            mass_j = mass[j]
-            du = u_i - u[j]
-            dw = w_i - w[j]
-            inv_r2 = 1.0 / (r2 + eps2)
-            inv_rho_mean = 2.0 / (rho_i + rho[j])
-            rate += mass_j * (du * cgx + dw * cgz)
-            # pressure (Monaghan) and artificial viscosity
-            approach = min(du * dx + dw * dz, 0.0)
-            pressure = mass_j * (p_over_rho2_i + p_over_rho2[j]
-                                 - viscosity_scale * approach * inv_r2 * inv_rho_mean)
-            # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
-            laplacian = laplacian_weight * viscous_coefficient(
-                mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
-                m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
-            acc_x += laplacian * du - pressure * gx
-            acc_z += laplacian * dw - pressure * gz
-            # density diffusion with the hydrostatic correction, and XSPH
-            hydrostatic = hydrostatic_i * -(gravity_x * dx + gravity_z * dz)
-            excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
-            rate += (diffusion_coef * 2.0 * (excess - hydrostatic)
-                     * (-f * r2) * inv_r2 * volume[j])
-            kernel = wendland_c2(r, h)
-            weight = mass_j * inv_rho_mean * kernel
-            smooth_u -= du * weight
-            smooth_w -= dw * weight
+    for part in prange(parts.size - 1):
+        for t in range(parts[part], parts[part + 1]):
+            i = moving_ids[t]
+            # per-particle values, loaded once (the compiler cannot hoist them past the writes)
+            u_i = u[i]
+            w_i = w[i]
+            rho_i = rho[i]
+            nu_i = nu[i]
+            excess_i = density_excess[i]
+            a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
+            p_over_rho2_i = p_over_rho2[i]
+            hydrostatic_i = rho_ref[i] * inv_c2
+            p_i = p[i]
+            inv_rho_i2 = 1.0 / (rho_i * rho_i)
+            wall_side_i = (max(p_i, 0.0) if walls_only_push else p_i) * inv_rho_i2
+            acc_x = 0.0
+            acc_z = 0.0
+            rate = 0.0
+            smooth_u = 0.0
+            smooth_w = 0.0
             if turbulence is not None:
-                diffusion = diffusion_weight(volume[j], nu_i, nu[j], dx, dz, cgx, cgz, inv_r2)
-                diffusion_k += diffusion * (k_i - k[j])
-                diffusion_eps += diffusion * (eps_i - eps[j])
-                shepard_j = volume[j] * kernel
-                eps_sum += eps[j] * shepard_j
-                shepard += shepard_j
-        for m in range(moving_count[i], count[i]):  # wall neighbours
-            j = neighbours[i, m]
-            dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
-            cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
-            mass_j = mass[j]
-            du = u_i - u_mirror[j]     # the wall's mirror velocity (continuity, ``walls``)
-            dw = w_i - w_mirror[j]
-            inv_r2 = 1.0 / (r2 + eps2)
-            inv_rho_mean = 2.0 / (rho_i + rho[j])
-            rate += mass_j * (du * cgx + dw * cgz)
-            # local_wall = 1: the wall particle's pressure extrapolated from particle i alone,
-            # p_w = max(p_i + rho_i g . (x_j - x_i), 0) (see the module docstring)
-            head = -(gravity_x * dx + gravity_z * dz)     # g . (x_j - x_i) [m^2/s^2]
-            local = max(p_i + rho_i * head, 0.0) * inv_rho_i2
-            other = p_over_rho2[j] + local_wall * (local - p_over_rho2[j])
-            approach = min(du * dx + dw * dz, 0.0)
-            pressure = mass_j * (wall_side_i + other
-                                 - viscosity_scale * approach * inv_r2 * inv_rho_mean)
-            # wall contact: r_c = r where it acts, r0 elsewhere (there the bracket is 0)
-            r2_contact = min(r2, contact2)
-            inv_contact = 1.0 / r2_contact
-            ratio4 = (contact2 * inv_contact) ** 2
-            push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) * inv_contact
-            # along the wall normal n (numerics.wall_contact = normal): (r . n) n, else r
-            n_x = wall_nx[j]
-            n_z = wall_nz[j]
-            has_normal = n_x * n_x + n_z * n_z          # 1 or 0
-            along = dx * n_x + dz * n_z
-            contact_x = has_normal * along * n_x + (1.0 - has_normal) * dx
-            contact_z = has_normal * along * n_z + (1.0 - has_normal) * dz
-            # viscous Laplacian against the wall's ghost velocity (no-slip or free-slip)
-            laplacian = laplacian_weight * viscous_coefficient(
-                mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
-                m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
-            acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * contact_x
-            acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * contact_z
-        ax[i] = acc_x + gravity_x
-        az[i] = acc_z + gravity_z
-        drho[i] = rate
-        xsph_u[i] = xsph_coef * smooth_u
-        xsph_w[i] = xsph_coef * smooth_w
-        if turbulence is not None:
-            if kind[i] == fluid_kind:
-                dk[i], deps[i] = turbulence_rates(
-                    k_i, eps_i, dudx[i], dudz[i], dwdx[i], dwdz[i], diffusion_k, diffusion_eps,
-                    eps_sum / shepard, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2)
-                wall_y[i] = (wall_distance(i, x, z, neighbours, moving_count, count, period_x,
-                                           h, dx_lattice) if wall_function else 1.0e300)
-            else:
-                dk[i] = 0.0
-                deps[i] = 0.0
+                k_i = k[i]
+                eps_i = eps[i]
+                diffusion_k = 0.0
+                diffusion_eps = 0.0
+                eps_sum = volume[i] * eps_i * w0      # the Shepard sum of <eps>, self term first
+                shepard = volume[i] * w0
+            for m in range(moving_count[i]):          # moving neighbours
+                j = neighbours[i, m]
+                dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
+                cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
+                mass_j = mass[j]
+                du = u_i - u[j]
+                dw = w_i - w[j]
+                inv_r2 = 1.0 / (r2 + eps2)
+                inv_rho_mean = 2.0 / (rho_i + rho[j])
+                rate += mass_j * (du * cgx + dw * cgz)
+                # pressure (Monaghan) and artificial viscosity
+                approach = min(du * dx + dw * dz, 0.0)
+                pressure = mass_j * (p_over_rho2_i + p_over_rho2[j]
+                                     - viscosity_scale * approach * inv_r2 * inv_rho_mean)
+                # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
+                laplacian = laplacian_weight * viscous_coefficient(
+                    mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
+                    m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
+                acc_x += laplacian * du - pressure * gx
+                acc_z += laplacian * dw - pressure * gz
+                # density diffusion with the hydrostatic correction, and XSPH
+                hydrostatic = hydrostatic_i * -(gravity_x * dx + gravity_z * dz)
+                excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
+                rate += (diffusion_coef * 2.0 * (excess - hydrostatic)
+                         * (-f * r2) * inv_r2 * volume[j])
+                kernel = wendland_c2(r, h)
+                weight = mass_j * inv_rho_mean * kernel
+                smooth_u -= du * weight
+                smooth_w -= dw * weight
+                if turbulence is not None:
+                    diffusion = diffusion_weight(volume[j], nu_i, nu[j], dx, dz, cgx, cgz, inv_r2)
+                    diffusion_k += diffusion * (k_i - k[j])
+                    diffusion_eps += diffusion * (eps_i - eps[j])
+                    shepard_j = volume[j] * kernel
+                    eps_sum += eps[j] * shepard_j
+                    shepard += shepard_j
+            for m in range(moving_count[i], count[i]):  # wall neighbours
+                j = neighbours[i, m]
+                dx, dz, r2, r, f, gx, gz = pair_kernel(x, z, i, j, period_x, h)
+                cgx, cgz = renormalized(a11, a12, a21, a22, gx, gz)
+                mass_j = mass[j]
+                du = u_i - u_mirror[j]     # the wall's mirror velocity (continuity, ``walls``)
+                dw = w_i - w_mirror[j]
+                inv_r2 = 1.0 / (r2 + eps2)
+                inv_rho_mean = 2.0 / (rho_i + rho[j])
+                rate += mass_j * (du * cgx + dw * cgz)
+                # local_wall = 1: the wall particle's pressure extrapolated from particle i alone,
+                # p_w = max(p_i + rho_i g . (x_j - x_i), 0) (see the module docstring)
+                head = -(gravity_x * dx + gravity_z * dz)     # g . (x_j - x_i) [m^2/s^2]
+                local = max(p_i + rho_i * head, 0.0) * inv_rho_i2
+                other = p_over_rho2[j] + local_wall * (local - p_over_rho2[j])
+                approach = min(du * dx + dw * dz, 0.0)
+                pressure = mass_j * (wall_side_i + other
+                                     - viscosity_scale * approach * inv_r2 * inv_rho_mean)
+                # wall contact: r_c = r where it acts, r0 elsewhere (there the bracket is 0)
+                r2_contact = min(r2, contact2)
+                inv_contact = 1.0 / r2_contact
+                ratio4 = (contact2 * inv_contact) ** 2
+                push = contact_coef * (ratio4 * ratio4 * ratio4 - ratio4) * inv_contact
+                # along the wall normal n (numerics.wall_contact = normal): (r . n) n, else r
+                n_x = wall_nx[j]
+                n_z = wall_nz[j]
+                has_normal = n_x * n_x + n_z * n_z          # 1 or 0
+                along = dx * n_x + dz * n_z
+                contact_x = has_normal * along * n_x + (1.0 - has_normal) * dx
+                contact_z = has_normal * along * n_z + (1.0 - has_normal) * dz
+                # viscous Laplacian against the wall's ghost velocity (no-slip or free-slip)
+                laplacian = laplacian_weight * viscous_coefficient(
+                    mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
+                    m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
+                acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * contact_x
+                acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * contact_z
+            ax[i] = acc_x + gravity_x
+            az[i] = acc_z + gravity_z
+            drho[i] = rate
+            xsph_u[i] = xsph_coef * smooth_u
+            xsph_w[i] = xsph_coef * smooth_w
+            if turbulence is not None:
+                if kind[i] == fluid_kind:
+                    dk[i], deps[i] = turbulence_rates(
+                        k_i, eps_i, dudx[i], dudz[i], dwdx[i], dwdz[i], diffusion_k, diffusion_eps,
+                        eps_sum / shepard, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2)
+                    wall_y[i] = (wall_distance(i, x, z, neighbours, moving_count, count, period_x,
+                                               h, dx_lattice) if wall_function else 1.0e300)
+                else:
+                    dk[i] = 0.0
+                    deps[i] = 0.0
 
 
 @njit(parallel=True, cache=True)

@@ -26,12 +26,13 @@ sweep's loop instead of a sweep of its own: it has ``geometry_terms(model, s)`` 
 """
 import math
 
+import numba
 import numpy as np
 
 from . import eos, forces, integrator, timestep, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
 from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
-                         allocate_neighbour_table,
+                         allocate_neighbour_table, balanced_parts,
                          build_neighbour_list, cell_sort_order, max_displacement,
                          max_neighbours_for)
 from .open_boundaries import InflowBuffer, OutflowBuffer
@@ -109,6 +110,7 @@ class Model:
         self.wall_blocks = None            # the wall particles near moving ones, at each rebuild
         self.wall_sweep_arguments = None
         self.moving_ids = None             # the non-wall particles, at each rebuild
+        self.moving_parts = None           # ... in one run per thread of equal pair work
         self.geometry_ids = None           # ... and the wall particles near them
         self.builds = 0
         self.volume = np.zeros(capacity)
@@ -193,6 +195,9 @@ class Model:
         # unsigned: an index read from a signed array gets numba's negative-index wraparound
         # at every use (1 thread: 0.96x of the loop over 0..n-1 with int64, 0.99-1.00x with uint32)
         self.moving_ids = np.flatnonzero(~wall).astype(np.uint32)
+        self.moving_parts = balanced_parts(self.count[self.moving_ids],
+                                           max(min(numba.get_num_threads(),
+                                                   self.moving_ids.size), 1))
         near_fluid = self.moving_count[:n] > 0
         self.geometry_ids = np.flatnonzero(~wall | near_fluid).astype(np.uint32)
         self.wall_blocks = walls.wall_blocks(np.flatnonzero(wall & near_fluid),
@@ -250,7 +255,7 @@ class Model:
         components' force terms (``with_terms`` as in ``sweep_geometry``)."""
         n = s.n
         terms = self.force_terms(self, s) if with_terms and self.force_terms else None
-        forces.force_sweep(self.moving_ids, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror,
+        forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror,
                            s.w_mirror, s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
                            self.density_excess, s.rho_ref, s.nu,
                            self.neighbours, self.count, self.moving_count, self.h, self.period_x,

@@ -175,6 +175,30 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     return largest
 
 
+@njit(cache=True)
+def balanced_parts(work, parts):
+    """Bounds of ``parts`` runs of consecutive items with about equal total ``work`` (one
+    run per thread: a prange over the runs gives each thread one). Split evenly by count,
+    threads get unequal shares where the work per item varies: walls deep in the bed have
+    few fluid neighbours (sill, dx = 2 mm: 29 % and 71 % of the pairs on 2 threads); in the
+    force sweep of T21 at dx = 12.5 mm the first half of the moving particles took 216 us and
+    the second 190 us on one thread, 205 and 201 us split by neighbour count."""
+    n_items = len(work)
+    bounds = np.full(parts + 1, n_items, dtype=np.int64)
+    bounds[0] = 0
+    total = 0
+    for b in range(n_items):
+        total += work[b]
+    done = 0
+    part = 1
+    for b in range(n_items):
+        done += work[b]
+        while part < parts and done * parts >= part * total:
+            bounds[part] = b + 1
+            part += 1
+    return bounds
+
+
 @njit(parallel=True, cache=True)
 def max_displacement(n, x, z, x_ref, z_ref):
     """Largest distance of particles 0..n-1 from their reference positions. [m]"""

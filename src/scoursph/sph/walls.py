@@ -22,7 +22,7 @@ from numba import njit, prange
 
 from .eos import density_from_pressure
 from .kernel import wendland_c2
-from .neighbours import minimum_image, pair_offset
+from .neighbours import balanced_parts, minimum_image, pair_offset
 
 WALL_BLOCK = 32                 # wall particles swept side by side, one per vector lane
 SORT_WINDOW = 4 * WALL_BLOCK    # active walls regrouped by neighbour count within this window
@@ -68,7 +68,8 @@ def wall_blocks(active_walls, neighbours, moving_count) -> WallBlocks:
     block_neighbours = np.empty((n_blocks, width, WALL_BLOCK), dtype=np.uint32)
     fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, block_width,
                      block_neighbours)
-    bounds = balanced_parts(block_width, max(min(numba.get_num_threads(), n_blocks), 1))
+    # a block's work: its width plus 2 (zeroing and finishing its lanes)
+    bounds = balanced_parts(block_width + 2, max(min(numba.get_num_threads(), n_blocks), 1))
     return WallBlocks(bounds, lanes, lane_count, block_width, block_neighbours,
                       np.empty((n_blocks, 9, WALL_BLOCK)))
 
@@ -120,28 +121,6 @@ def wall_sweep(bounds, lanes, lane_count, block_width, block_neighbours, sums, x
             sweep_block(b, lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w,
                         rho, p, rho_ref, h, period_x, gx, gz, sound_speed, slip_sign,
                         clamp_negative, u_grad, w_grad, u_mirror, w_mirror)
-
-
-@njit(cache=True)
-def balanced_parts(block_width, parts):
-    """Bounds of ``parts`` runs of consecutive blocks with about equal work, one run per
-    thread. Split evenly by count, the threads got unequal shares: walls deep in the bed have
-    few fluid neighbours (sill, dx = 2 mm: 29 % and 71 % of the pairs on 2 threads).
-    A block's work is taken as its width plus 2 (zeroing and finishing its lanes)."""
-    n_blocks = len(block_width)
-    bounds = np.full(parts + 1, n_blocks, dtype=np.int64)
-    bounds[0] = 0
-    total = 0
-    for b in range(n_blocks):
-        total += block_width[b] + 2
-    done = 0
-    part = 1
-    for b in range(n_blocks):
-        done += block_width[b] + 2
-        while part < parts and done * parts >= part * total:
-            bounds[part] = b + 1
-            part += 1
-    return bounds
 
 
 @njit(inline="always", cache=True)
