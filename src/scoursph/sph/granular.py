@@ -78,6 +78,9 @@ class GranularPhase:
         return s.phase, PHASE_SEDIMENT, s.conc
 
     def viscosity(self, model, s) -> None:
+        # the work arrays first: an evaluation may come before any step (e.g. the first
+        # rates of a run), and granular_viscosity writes mc_capped[i] for every particle
+        self._ensure_capacity(s.capacity)
         rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w, s.p, self.pore,
                                     s.dudx, s.dudz, s.dwdx, s.dwdz, self.rho_g, self.cohesion,
                                     self.sin_phi, self.cos_phi, self.eta_max, self.c_f,
