@@ -31,7 +31,7 @@ RESULTS = HERE / "results"
 STATES = RESULTS / "states"
 
 # name: scene, dx [m], development time [s], timed window [s]. The paper's dx develops over
-# a short time only (T21 at dx = 2 mm: about 50 min of wall time per simulated second).
+# a short time only (T21 at dx = 2 mm: about 25 min of wall time per simulated second).
 CASES = {
     "sill_default": ("sill_fixed_bed", 0.01, 1.0, 0.1),
     "t21_default": ("t21_scour", 0.0125, 1.0, 0.1),
