@@ -9,8 +9,8 @@ about 2.4 times as many candidates; its time includes the wall sweep's blocks). 
 particles that have some. With --scene, another scene (at --dx) is timed instead, and its
 components' terms too (k-epsilon in the force sweep, the granular concentration in the
 geometry sweep: the sweep with them less the sweep without), each counted over the pairs it
-visits in the rows of the non-wall particles; per-particle hooks get no pair rate. The timing is ``scoursph.post.model_cost.sweep_costs``, as the
-pipeline's model-cost table. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
+visits in the rows of the non-wall particles; per-particle hooks get no pair rate. The
+timing is ``scoursph.post.model_cost.sweep_costs``, as the pipeline's model-cost table. Writes benchmarks/results/sweeps[_SCENE].csv and .png.
 """
 import argparse
 from pathlib import Path

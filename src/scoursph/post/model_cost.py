@@ -4,7 +4,7 @@
 ``Model.evaluate`` (and each component hook) on its own: the median of ``calls`` calls, after
 JIT warm-up, times its calls per step (2 for the sweeps of the two-stage step, the measured
 rebuild rate for the neighbour list). A component whose pair sums ride in a sweep of the
-model (``sweep_terms``: k-epsilon in the force sweep, the concentration in the geometry sweep)
+model (``force_terms``: k-epsilon in the force sweep; ``geometry_terms``: the concentration)
 costs the difference between that sweep with and without its terms; the sweep's own row is
 timed without them. ``OPTIONAL_TERMS`` says which terms a scene builds only when it needs
 them, so the table can say what was left out and why.
@@ -67,14 +67,16 @@ def sweep_costs(scene, calls: int = 20, steps: int = 20) -> pd.DataFrame:
         sweeps["geometry (renormalization, grad v)"] = (bare(m.sweep_geometry), 2,
                                                         int(count[m.geometry_ids].sum()))
     sweeps["forces (continuity, momentum, XSPH)"] = (bare(m.sweep_forces), 2, moving_pairs)
-    swept_by = {"geometry": (m.sweep_geometry, int(m.moving_count[:n][~wall].sum())),
-                "forces": (m.sweep_forces, moving_pairs)}
+    # the hook that adds a component's terms to a sweep: (sweep, its name, pairs visited)
+    swept_by = {"geometry_terms": (m.sweep_geometry, "geometry",
+                                   int(m.moving_count[:n][~wall].sum())),
+                "force_terms": (m.sweep_forces, "forces", moving_pairs)}
     for component in m.components:
         name = type(component).__name__
-        if hasattr(component, "sweep_terms"):
-            sweep, pairs = swept_by[component.sweep_terms]
-            sweeps[f"{name} (in the {component.sweep_terms} sweep)"] = (
-                lambda sweep=sweep: sweep(s), 2, pairs, bare(sweep))
+        for hook, (sweep, sweep_name, pairs) in swept_by.items():
+            if hasattr(component, hook):
+                sweeps[f"{name} (in the {sweep_name} sweep)"] = (
+                    lambda sweep=sweep: sweep(s), 2, pairs, bare(sweep))
         for hook in ("save_step_start", "after_geometry", "viscosity", "after_forces",
                      "advance", "end_of_step"):
             if hasattr(component, hook):

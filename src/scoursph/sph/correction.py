@@ -53,8 +53,9 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
 
     volume = m / rho [m^2]; the gradient sees the velocity u, w of moving particles
     (fluid_flag 1) and the ghost velocity u_grad, w_grad of wall particles (``walls``) [m/s],
-    told apart by their place in the neighbour row (moving neighbours first). Where det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch
-    it off). Writes M (dimensionless) and grad v [1/s].
+    told apart by their place in the neighbour row (moving neighbours first). Where
+    det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch it off).
+    Writes M (dimensionless) and grad v [1/s].
 
     concentration: None, or (phase, granular phase, conc) of
     ``granular.GranularPhase.geometry_terms``: the sums of Eq. 3 over the moving neighbours

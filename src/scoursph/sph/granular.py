@@ -23,8 +23,6 @@ class GranularPhase:
     """Sediment as a viscoplastic continuum with concentration-blended viscosity (Eqs. 3-6)."""
 
     needs_velocity_gradient = True
-    # its pair sums ride in the geometry sweep's loop (``geometry_terms``)
-    sweep_terms = "geometry"
 
     def __init__(self, scene):
         prm = scene.sediment

@@ -22,19 +22,18 @@ Component hooks (all optional): ``initialise(model, s)``, ``after_geometry(model
 A component whose pair sums visit the same neighbours as a sweep of the model rides in that
 sweep's loop instead of a sweep of its own: it has ``geometry_terms(model, s)`` or
 ``force_terms(model, s)``, returning the extra argument of ``correction.geometry_sweep`` or
-``forces.force_sweep``, and names the sweep in ``sweep_terms`` ("geometry" or "forces").
+``forces.force_sweep``.
 """
 import math
 
-import numba
 import numpy as np
 
 from . import eos, forces, integrator, timestep, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
 from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
-                         allocate_neighbour_table, balanced_parts,
+                         allocate_neighbour_table,
                          build_neighbour_list, cell_sort_order, max_displacement,
-                         max_neighbours_for)
+                         max_neighbours_for, runs_per_thread)
 from .open_boundaries import InflowBuffer, OutflowBuffer
 from .state import KIND_FLUID, KIND_WALL, ParticleState
 from .turbulence import KEpsilonTurbulence
@@ -156,7 +155,7 @@ class Model:
 
     def _terms_of(self, name):
         """The one component hook that gives the extra argument of a sweep, or None."""
-        hooks = [getattr(c, name) for c in self.components if hasattr(c, name)]
+        hooks = self._hooks(name)
         if len(hooks) > 1:
             raise ValueError(f"two components add {name} to the same sweep")
         return hooks[0] if hooks else None
@@ -195,9 +194,7 @@ class Model:
         # unsigned: an index read from a signed array gets numba's negative-index wraparound
         # at every use (1 thread: 0.96x of the loop over 0..n-1 with int64, 0.99-1.00x with uint32)
         self.moving_ids = np.flatnonzero(~wall).astype(np.uint32)
-        self.moving_parts = balanced_parts(self.count[self.moving_ids],
-                                           max(min(numba.get_num_threads(),
-                                                   self.moving_ids.size), 1))
+        self.moving_parts = runs_per_thread(self.count[self.moving_ids])
         near_fluid = self.moving_count[:n] > 0
         self.geometry_ids = np.flatnonzero(~wall | near_fluid).astype(np.uint32)
         self.wall_blocks = walls.wall_blocks(np.flatnonzero(wall & near_fluid),
@@ -255,9 +252,9 @@ class Model:
         components' force terms (``with_terms`` as in ``sweep_geometry``)."""
         n = s.n
         terms = self.force_terms(self, s) if with_terms and self.force_terms else None
-        forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad, s.w_grad, s.u_mirror,
-                           s.w_mirror, s.rho, s.p, s.mass, self.volume, self.p_over_rho2,
-                           self.density_excess, s.rho_ref, s.nu,
+        forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad,
+                           s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p, s.mass, self.volume,
+                           self.p_over_rho2, self.density_excess, s.rho_ref, s.nu,
                            self.neighbours, self.count, self.moving_count, self.h, self.period_x,
                            s.m11, s.m12, s.m21, s.m22, 0.0 if self.stress_divergence else 1.0,
                            self.walls_only_push, self.local_wall, *self.gravity,

@@ -17,6 +17,7 @@ few steps (``cell_sort_order``) so that neighbours sit close in memory.
 import math
 from typing import NamedTuple
 
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -197,6 +198,11 @@ def balanced_parts(work, parts):
             bounds[part] = b + 1
             part += 1
     return bounds
+
+
+def runs_per_thread(work):
+    """``balanced_parts`` with one run per numba thread (fewer if there are fewer items)."""
+    return balanced_parts(work, max(min(numba.get_num_threads(), len(work)), 1))
 
 
 @njit(parallel=True, cache=True)

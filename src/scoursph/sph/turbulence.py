@@ -42,7 +42,7 @@ import numpy as np
 from numba import njit, prange
 
 from .neighbours import pair_offset
-from .state import KIND_FLUID
+from .state import KIND_FLUID, KIND_WALL
 
 K_MIN = 1.0e-10     # [m^2/s^2]
 EPS_MIN = 1.0e-10   # [m^2/s^3]
@@ -126,8 +126,6 @@ class KEpsilonTurbulence:
     """Model component: eddy viscosity of the water and transport of k and epsilon."""
 
     needs_velocity_gradient = True
-    # its pair sums ride in the force sweep's loop (``force_terms``)
-    sweep_terms = "forces"
 
     def __init__(self, options: dict, dx: float, water_depth: float):
         self.c = {**DEFAULTS, **options}
@@ -143,14 +141,14 @@ class KEpsilonTurbulence:
 
     def initialise(self, model, s):
         """Uniform initial k and eps in every non-wall particle."""
-        moving = s.live("kind") != 1
+        moving = s.live("kind") != KIND_WALL
         s.live("k")[moving] = self.initial_k
         s.live("eps")[moving] = self.initial_eps
         s.live("k")[~moving] = K_MIN
         s.live("eps")[~moving] = EPS_MIN
 
     def viscosity(self, model, s):
-        eddy_viscosity(s.n, s.k, s.eps, self.c["c_mu"], s.kind, 0, s.nu)
+        eddy_viscosity(s.n, s.k, s.eps, self.c["c_mu"], s.kind, KIND_FLUID, s.nu)
 
     def force_terms(self, model, s):
         """The arrays and constants of Eq. 2 that ``forces.force_sweep`` takes as its
@@ -166,11 +164,11 @@ class KEpsilonTurbulence:
         s.eps_old[:n] = s.eps[:n]
 
     def advance(self, model, s, fraction_dt):
-        advance_turbulence(s.n, fraction_dt, s.kind, 0, s.k, s.eps, s.k_old, s.eps_old,
+        advance_turbulence(s.n, fraction_dt, s.kind, KIND_FLUID, s.k, s.eps, s.k_old, s.eps_old,
                            s.dk, s.deps, s.wall_y, self.c["c_mu"], self.max_length)
 
     def log_fields(self, model, s):
-        fluid = s.live("kind") == 0
+        fluid = s.live("kind") == KIND_FLUID
         if not np.any(fluid):
             return {}
         k = s.live("k")[fluid]

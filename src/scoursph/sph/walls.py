@@ -16,13 +16,12 @@ Walls are at rest.
 """
 from typing import NamedTuple
 
-import numba
 import numpy as np
 from numba import njit, prange
 
 from .eos import density_from_pressure
 from .kernel import wendland_c2
-from .neighbours import balanced_parts, minimum_image, pair_offset
+from .neighbours import minimum_image, pair_offset, runs_per_thread
 
 WALL_BLOCK = 32                 # wall particles swept side by side, one per vector lane
 SORT_WINDOW = 4 * WALL_BLOCK    # active walls regrouped by neighbour count within this window
@@ -69,7 +68,7 @@ def wall_blocks(active_walls, neighbours, moving_count) -> WallBlocks:
     fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, block_width,
                      block_neighbours)
     # a block's work: its width plus 2 (zeroing and finishing its lanes)
-    bounds = balanced_parts(block_width + 2, max(min(numba.get_num_threads(), n_blocks), 1))
+    bounds = runs_per_thread(block_width + 2)
     return WallBlocks(bounds, lanes, lane_count, block_width, block_neighbours,
                       np.empty((n_blocks, 9, WALL_BLOCK)))
 
