@@ -128,11 +128,59 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     args = (every_particle_moves, np.array([0, n]), x, z, zero, zero, zero, zero, zero, zero, rho,
             np.full(n, p0), mass, mass / rho, p0 / rho**2, rho - rho_ref, rho_ref,
             zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
-            0.0, 0.0, c, coef, 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, *out, None)
+            0.0, 0.0, c, coef, (phase, 1.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, *out, None)
     force_sweep(*args)
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
     scale = 2 * coef * np.ptp(rho_ref) / h
     assert np.abs(out[2][interior]).max() < 1e-9 * scale
+
+def hydrostatic_interface_rates(interface_weights, dx=0.01, h=0.015, c=20.0, g=9.81):
+    """D rho/Dt of a layered water-sediment lattice at rest with the exact hydrostatic
+    pressure of its two layers (density diffusion only: delta = 0.1), the interface at
+    z = 0.12 m, the water surface at 0.24 m."""
+    x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
+    n = len(x)
+    top, interface = 0.24, 0.12
+    p = np.where(z > interface, rho_ref * g * (top - z),
+                 1000.0 * g * (top - interface) + rho_ref * g * (interface - z))
+    rho = rho_ref + p / c**2
+    mass = rho * dx * dx
+    zero, one = np.zeros(n), np.ones(n)
+    coef = 0.1 * h * c
+    out = [np.zeros(n) for _ in range(5)]
+    force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zero, zero, zero, zero,
+                zero, zero, rho, p, mass, mass / rho, p / rho**2, rho - rho_ref, rho_ref,
+                zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 0.0, True, 0.0, 0.0, -g,
+                c, coef, (phase, *interface_weights, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zero, zero,
+                *out, None)
+    drho = out[2]                         # at rest only the diffusion term is non-zero
+    interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
+    scale = 2 * coef * 1000.0 * g / c**2 / h     # [kg/m^3/s]
+    return drho, mass / rho, interior, np.abs(z - interface) < 2 * h, scale
+
+
+@pytest.mark.parametrize("mode", ["same_phase", "pair_mean", "own_reference"])
+def test_density_diffusion_across_a_hydrostatic_interface(mode):
+    # a layered column at rest with its exact hydrostatic pressure: within one phase the
+    # hydrostatic correction cancels the term exactly (round-off, 1e-9 of the scale
+    # 2 delta h c rho_w g / c^2 / h); across the interface it must not create mass:
+    # same_phase diffuses nothing there, pair_mean is antisymmetric (sum V_i D rho_i = 0),
+    # own_reference is a source on both sides (measured +40 kg/m^3/s at dx = 0.01 m)
+    from scoursph.sph.forces import INTERFACE_WEIGHTS
+    drho, volume, interior, near, scale = hydrostatic_interface_rates(INTERFACE_WEIGHTS[mode])
+    away = interior & ~near
+    assert np.abs(drho[away]).max() < 1e-9 * scale
+    band = interior & near
+    created = (volume[band] * drho[band]).sum() / volume[band].sum()    # kg/m^3/s per particle
+    print(f"{mode}: mean D rho/Dt at the interface {created:+.3g} kg/m^3/s, "
+          f"largest {np.abs(drho[band]).max():.3g}")
+    if mode == "same_phase":
+        assert np.abs(drho[band]).max() < 1e-9 * scale
+    elif mode == "pair_mean":
+        assert abs(created) < 1e-9 * np.abs(drho[band]).max()
+    else:
+        assert created > 0.1 * np.abs(drho[band]).max()
+
 
 def test_freezing_rule():
     # bed particles (sediment, c > c2) below yield in both senses are frozen, others not

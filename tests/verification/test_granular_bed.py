@@ -1,7 +1,7 @@
 """Flat sediment bed under still water (issue 5): at rest, conserved, and the two modelling
 choices of Eq. 4 (effective pressure, saturated bulk density) shown by their consequences.
 
-Scene config/scenes/sediment_bed_still_water.yaml: bed H_b = 0.06 m of rho_b = 1990 kg/m^3
+Scene config/scenes/sediment_bed_still_water.yaml: bed H_b = 0.05 m of rho_b = 1990 kg/m^3
 (grains 2650 kg/m^3, porosity 0.4) under H_w = 0.1 m of water, dx = 0.01 m, 5 s.
 """
 import math
@@ -15,7 +15,7 @@ from scoursph.scene import load_scene
 from ..conftest import SCENES, run_scene_file
 
 RHO_W, RHO_B, RHO_GRAIN, POROSITY, G = 1000.0, 1990.0, 2650.0, 0.4, 9.81
-H_B, H_W, DX = 0.06, 0.10, 0.01
+H_B, H_W, DX = 0.05, 0.10, 0.01
 CHI, PHI = 10.0, math.radians(41.0)
 
 

@@ -37,9 +37,11 @@ MATERIAL = {
                                        "exclusiveMaximum": 1},
             "minItems": 3, "maxItems": 3, "default": [0.3, 0.6, 0.99],
             "description": "c1 < c2 < c3 of the viscosity blend, Eq. 6 [-]"},
-        "yield_pressure": {"enum": ["effective", "total"], "default": "effective",
-                           "description": "pressure in Eq. 4: total, or minus the hydrostatic "
-                                          "pore pressure of the water above the particle"},
+        "yield_pressure": {"enum": ["effective", "bed_depth", "total"], "default": "effective",
+                           "description": "pressure in Eq. 4: the SPH pressure less the pore "
+                                          "pressure (effective), the submerged weight of the "
+                                          "bed above the particle (bed_depth, "
+                                          "sph/bed_depth.py), or the total SPH pressure"},
         "pore_pressure": {"enum": ["bed_surface", "free_surface"], "default": "bed_surface",
                           "description": "hydrostatic pore pressure from the water pressure "
                                          "on the bed surface (bed_surface) or from the local "
@@ -141,6 +143,17 @@ SCENE_SCHEMA = {
                 "courant": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.5},
                 "xsph": {"type": "number", "minimum": 0, "maximum": 1},
                 "density_diffusion": {"type": "number", "minimum": 0, "maximum": 1},
+                "density_diffusion_interface": {
+                    "enum": ["same_phase", "pair_mean", "own_reference"],
+                    "description": "density diffusion across a water-sediment interface: "
+                                   "none (same_phase), with the pair's mean reference density "
+                                   "in the hydrostatic correction (pair_mean), or with each "
+                                   "particle's own (own_reference); sph/forces.py"},
+                "pressure_term": {
+                    "enum": ["monaghan", "colagrossi_landrini"],
+                    "description": "pair pressure term of Eq. 1: p_i/rho_i^2 + p_j/rho_j^2 "
+                                   "(monaghan, the paper's) or (p_i + p_j)/(rho_i rho_j) "
+                                   "(colagrossi_landrini); sph/forces.py"},
                 "artificial_viscosity": {"type": "number", "minimum": 0, "maximum": 1},
                 "wall_slip": {"enum": ["no_slip", "free_slip"]},
                 "viscous_operator": {"enum": ["laplacian", "stress_divergence"]},
@@ -263,6 +276,8 @@ NUMERICS_DEFAULTS = {
     "courant": 0.25,
     "xsph": 0.01,
     "density_diffusion": 0.1,
+    "density_diffusion_interface": "own_reference",
+    "pressure_term": "monaghan",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",
     "viscous_operator": "laplacian",

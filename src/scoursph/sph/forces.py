@@ -54,12 +54,26 @@ sank 1.3 dx below the bed surface under the roller, and one reached a density de
 
 Density diffusion ("delta-SPH", Molteni & Colagrossi 2009, Comput. Phys. Commun. 180:861,
 with the hydrostatic correction of Fourtakas et al. 2019, Comput. Fluids 190:346):
-    + delta h c sum_j 2 (rho'_j - rho'_i - rho_ij^H) (x_j - x_i) . grad W_ij / (r_ij^2 + 0.01 h^2) V_j
+    + delta h c sum_j w_ij 2 (rho'_j - rho'_i - rho_ij^H) (x_j - x_i) . grad W_ij / (r_ij^2 + 0.01 h^2) V_j
 over fluid neighbours, with rho' = rho - rho_0 the density excess of each particle's own
 material (so that the jump of rho_0 across a water-sediment interface is not diffused as if
 it were a pressure difference: 2.2e5 kg/m^3/s at dx = 0.01 m otherwise) and
-rho_ij^H = rho_0 g . (x_j - x_i) / c^2 the hydrostatic density difference: without it the term diffuses the hydrostatic density gradient away and a tank at
-rest slowly loses its bottom pressure (measured: -10 % in 2 s at dx = H/20). This is the pressure smoothing of the scheme: it removes the
+rho_ij^H = rho_0,ij g . (x_j - x_i) / c^2 the hydrostatic density difference: without it the term diffuses the hydrostatic density gradient away and a tank at
+rest slowly loses its bottom pressure (measured: -10 % in 2 s at dx = H/20).
+Across a water-sediment interface (numerics.density_diffusion_interface):
+- "same_phase" (default): w_ij = 0 for a pair of two phases (the multiphase practice of
+  DualSPHysics), so nothing is diffused across the interface;
+- "pair_mean": w_ij = 1 and rho_0,ij = (rho_0,i + rho_0,j) / 2, antisymmetric in i and j;
+- "own_reference": w_ij = 1 and rho_0,ij = rho_0,i. Not antisymmetric for a water-sediment
+  pair: at rest both sides gain density, (rho_0,b - rho_0,w) g |z_ij| / c^2 per pair weight
+  (measured on the 60 s still-water bed: the water surface rose by 4 dx, docs/granular.md).
+Within one phase the three are the same.
+
+Pressure term across phases (numerics.pressure_term): "monaghan" (the paper's,
+p_i / rho_i^2 + p_j / rho_j^2) or "colagrossi_landrini" ((p_i + p_j) / (rho_i rho_j),
+Colagrossi & Landrini 2003, J. Comput. Phys. 191:448, consistent across a density ratio).
+Both are symmetric in i and j and conserve momentum; within one phase at equal density they
+agree to O((rho - rho_0)^2 / rho_0^2). This is the pressure smoothing of the scheme: it removes the
 high-frequency pressure noise of the weakly compressible method continuously in time instead of
 a periodic Shepard filter, and needs no free-surface detection. delta = 0.1 (Antuono et al.
 2010 recommend 0.1 for all their tests); the scene can change it (numerics.density_diffusion).
@@ -72,6 +86,10 @@ from .neighbours import pair_offset
 from .turbulence import diffusion_weight, turbulence_rates, wall_distance
 
 CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacings
+# numerics.density_diffusion_interface -> (w_ij of a pair of two phases, weight of rho_0,j in
+# the pair's hydrostatic reference density), module docstring
+INTERFACE_WEIGHTS = {"same_phase": (0.0, 0.0), "pair_mean": (1.0, 0.5),
+                     "own_reference": (1.0, 0.0)}
 
 
 @njit(inline="always", cache=True)
@@ -100,7 +118,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
-                alpha, xsph_coef, contact_radius, contact_coef, wall_nx, wall_nz,
+                interface, alpha, xsph_coef, contact_radius, contact_coef, wall_nx, wall_nz,
                 ax, az, drho, xsph_u, xsph_w, turbulence):
     """Rates of change of the non-wall particles ``moving_ids`` (paper's method), and with
     ``turbulence`` those of k and epsilon (Eq. 2).
@@ -117,7 +135,11 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
 
     laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).
-    diffusion_coef = delta h c [m^2/s]; alpha: Monaghan artificial viscosity (0 in the
+    diffusion_coef = delta h c [m^2/s]; interface = (phase, cross_phase_weight,
+    hydrostatic_mix, colagrossi_weight): the particles' phases, w_ij of a pair of two phases
+    (1 or 0), the weight of rho_0,j in rho_0,ij (0 own reference, 0.5 pair mean) and the
+    weight of the Colagrossi-Landrini pressure term (1) against Monaghan's (0), module
+    docstring; alpha: Monaghan artificial viscosity (0 in the
     paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
     [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
     where the wall particle has one and along x_i - x_j where it is zero. Writes a [m/s^2],
@@ -147,6 +169,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
     viscosity_scale = alpha * sound_speed * h
+    phase, cross_phase_weight, hydrostatic_mix, colagrossi_weight = interface
+    monaghan_weight = 1.0 - colagrossi_weight
     if turbulence is not None:
         (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
          c_eps2, wall_function, dx_lattice, dk, deps, wall_y) = turbulence
@@ -162,9 +186,11 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
             excess_i = density_excess[i]
             a11, a12, a21, a22 = matrix_of(i, m11, m12, m21, m22)
             p_over_rho2_i = p_over_rho2[i]
-            hydrostatic_i = rho_ref[i] * inv_c2
+            rho_ref_i = rho_ref[i]
+            phase_i = phase[i]
             p_i = p[i]
-            inv_rho_i2 = 1.0 / (rho_i * rho_i)
+            inv_rho_i = 1.0 / rho_i
+            inv_rho_i2 = inv_rho_i * inv_rho_i
             wall_side_i = (max(p_i, 0.0) if walls_only_push else p_i) * inv_rho_i2
             acc_x = 0.0
             acc_z = 0.0
@@ -190,7 +216,9 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 rate += mass_j * (du * cgx + dw * cgz)
                 # pressure (Monaghan) and artificial viscosity
                 approach = min(du * dx + dw * dz, 0.0)
-                pressure = mass_j * (p_over_rho2_i + p_over_rho2[j]
+                pair_pressure = (monaghan_weight * (p_over_rho2_i + p_over_rho2[j])
+                                 + colagrossi_weight * (p_i + p[j]) * inv_rho_i / rho[j])
+                pressure = mass_j * (pair_pressure
                                      - viscosity_scale * approach * inv_r2 * inv_rho_mean)
                 # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
                 laplacian = laplacian_weight * viscous_coefficient(
@@ -199,9 +227,11 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 acc_x += laplacian * du - pressure * gx
                 acc_z += laplacian * dw - pressure * gz
                 # density diffusion with the hydrostatic correction, and XSPH
-                hydrostatic = hydrostatic_i * -(gravity_x * dx + gravity_z * dz)
+                pair_rho_ref = rho_ref_i + hydrostatic_mix * (rho_ref[j] - rho_ref_i)
+                hydrostatic = pair_rho_ref * inv_c2 * -(gravity_x * dx + gravity_z * dz)
                 excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
-                rate += (diffusion_coef * 2.0 * (excess - hydrostatic)
+                pair_weight = 1.0 if phase[j] == phase_i else cross_phase_weight
+                rate += (diffusion_coef * pair_weight * 2.0 * (excess - hydrostatic)
                          * (-f * r2) * inv_r2 * volume[j])
                 kernel = wendland_c2(r, h)
                 weight = mass_j * inv_rho_mean * kernel

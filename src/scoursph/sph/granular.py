@@ -3,7 +3,8 @@
 Built by ``model.build_components`` for a scene with a sediment material; its hooks run in the
 model's evaluation (``rheology`` holds the compiled sweeps and the equations):
 
-    save_step_start: pore pressure under the local free surface (``pore_pressure``)
+    save_step_start: pore pressure under the local free surface (``pore_pressure``), or the
+                    skeleton pressure from the depth below the bed surface (``bed_depth``)
     geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
     viscosity:      Eq. 6 blend of the viscosity found (molecular + eddy, set by the
                     turbulence component if any) with Eqs. 4 and 5
@@ -14,6 +15,7 @@ import math
 import numpy as np
 
 from . import rheology
+from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
@@ -39,12 +41,18 @@ class GranularPhase:
         rho_pore = waters[0].density if waters else 0.0
         effective = prm["yield_pressure"] == "effective" and bool(waters)
         pore_weight = rho_pore * math.hypot(*scene.gravity)
+        d = scene.domain
+        # yield_pressure bed_depth: the skeleton pressure from the geometry (``bed_depth``)
+        self.skeleton_model = (BedDepthPressure(d["x_min"], d["x_max"], scene.dx,
+                                                (self.rho_g - rho_pore)
+                                                * math.hypot(*scene.gravity))
+                               if prm["yield_pressure"] == "bed_depth" else None)
+        self.skeleton = np.zeros(0)
         if not effective:
             self.pore_model = None
         elif "pore_water_level" in prm:
             self.pore_model = FixedLevelPorePressure(float(prm["pore_water_level"]), pore_weight)
         else:
-            d = scene.domain
             rule = (BedSurfacePorePressure if prm["pore_pressure"] == "bed_surface"
                     else LocalSurfacePorePressure)
             self.pore_model = rule(d["x_min"], d["x_max"], scene.dx, pore_weight)
@@ -59,6 +67,8 @@ class GranularPhase:
         if self.mc_capped.size < capacity:
             self.mc_capped = np.zeros(capacity, dtype=np.int8)
             self.pore = np.zeros(capacity)
+            if self.skeleton_model is not None:
+                self.skeleton = np.zeros(capacity)
 
     def save_step_start(self, model, s) -> None:
         """Pore pressure of this step (after the re-sort; particles are added and removed
@@ -66,6 +76,8 @@ class GranularPhase:
         self._ensure_capacity(s.capacity)
         if self.pore_model is not None:
             self.pore_model.update(s, KIND_FLUID, KIND_WALL, self.pore)
+        if self.skeleton_model is not None:
+            self.skeleton_model.update(s, KIND_FLUID, KIND_WALL, self.skeleton)
 
     def initialise(self, model, s) -> None:
         self.save_step_start(model, s)
@@ -79,7 +91,10 @@ class GranularPhase:
         # the work arrays first: an evaluation may come before any step (e.g. the first
         # rates of a run), and granular_viscosity writes mc_capped[i] for every particle
         self._ensure_capacity(s.capacity)
-        rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w, s.p, self.pore,
+        # Eq. 4 takes pressure - pore: the SPH pressure less the pore pressure (zeros for the
+        # total pressure), or the skeleton pressure from the bed depth less zeros
+        pressure = s.p if self.skeleton_model is None else self.skeleton
+        rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w, pressure, self.pore,
                                     s.dudx, s.dudz, s.dwdx, s.dwdz, self.rho_g, self.cohesion,
                                     self.sin_phi, self.cos_phi, self.eta_max, self.c_f,
                                     self.c1, self.c2, self.c3, s.nu, s.strain_rate,

@@ -144,6 +144,20 @@ def free_surface_pore_pressure(n, x, z, kind, moving_kind, wall_kind, x0, bin_wi
 
 
 @njit(cache=True)
+def sediment_tops(n, x, z, kind, phase, wall_kind, sediment_phase, x0, bin_width, bed_top):
+    """bed_top[b] = highest z [m] of the non-wall sediment particles with x in column b
+    (NO_SURFACE if none). Serial."""
+    nb = bed_top.shape[0]
+    for b in range(nb):
+        bed_top[b] = NO_SURFACE
+    for i in range(n):
+        if kind[i] != wall_kind and phase[i] == sediment_phase:
+            b = int((x[i] - x0) / bin_width)
+            if 0 <= b < nb and z[i] > bed_top[b]:
+                bed_top[b] = z[i]
+
+
+@njit(cache=True)
 def bed_surface_water_pressure(n, x, z, p, kind, phase, wall_kind, sediment_phase, x0,
                                bin_width, band, rho_g_w, bed_top, pressure_sum, counts):
     """Per column: bed_top[b] = highest sediment particle [m] (NO_SURFACE if none), and the
@@ -151,14 +165,9 @@ def bed_surface_water_pressure(n, x, z, p, kind, phase, wall_kind, sediment_phas
     particles less than ``band`` above it (pressure_sum / counts) [Pa]. Serial."""
     nb = bed_top.shape[0]
     for b in range(nb):
-        bed_top[b] = NO_SURFACE
         pressure_sum[b] = 0.0
         counts[b] = 0
-    for i in range(n):
-        if kind[i] != wall_kind and phase[i] == sediment_phase:
-            b = int((x[i] - x0) / bin_width)
-            if 0 <= b < nb and z[i] > bed_top[b]:
-                bed_top[b] = z[i]
+    sediment_tops(n, x, z, kind, phase, wall_kind, sediment_phase, x0, bin_width, bed_top)
     for i in range(n):
         if kind[i] == wall_kind or phase[i] == sediment_phase:
             continue

@@ -1,0 +1,142 @@
+"""A sediment bed under still water, 60 s: does it stay at rest? (mobile-bed checks)
+
+    python benchmarks/bed_at_rest.py [--dx 0.0125 0.01 0.005] [--interface same_phase ...]
+        [--freeze on off] [--pressure-term monaghan ...] [--end-time 60] [--jobs 2]
+
+Runs config/scenes/sediment_bed_still_water.yaml once per combination (one thread each,
+``--jobs`` at a time, run directories under results/verification/bed_at_rest/) and measures
+with ``scoursph.post.bed_at_rest`` at every snapshot: the shift of the sand surface and of the
+water surface in dx, the effective pressure of every sand row against its submerged weight
+(rho_b - rho_w) g d, and the water's pressure against rho_w g (eta - z). The effective pressure is measured as the SPH
+pressure less the hydrostatic pore pressure; with ``--yield-pressure bed_depth`` Eq. 4 takes
+the submerged weight itself (``sph.bed_depth``) and the SPH value only drives the motion.
+The targets (mobile-bed
+issue, section 1): surfaces within 0.1 dx, every sand row within 10 %, the water within 5 %.
+Writes results/verification/bed_at_rest.csv (the last snapshot of every run) and
+bed_at_rest.png (the two surface shifts against time).
+"""
+import argparse
+import itertools
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from scoursph.io import read_snapshot, snapshot_count
+from scoursph.post.bed_at_rest import rest_state
+
+REPO = Path(__file__).resolve().parents[1]
+SCENE = REPO / "config/scenes/sediment_bed_still_water.yaml"
+OUT = REPO / "results/verification"
+RHO_W, RHO_B, G = 1000.0, 1990.0, 9.81
+
+
+def case_name(dx, interface, freeze, pressure_term, yield_pressure):
+    return f"dx{dx * 1000:g}mm_{interface}_freeze-{freeze}_{pressure_term}_{yield_pressure}"
+
+
+def run_case(dx, interface, freeze, pressure_term, yield_pressure, end_time):
+    run = OUT / "bed_at_rest" / case_name(dx, interface, freeze, pressure_term, yield_pressure)
+    settings = [f"resolution.dx={dx}", f"output.end_time={end_time}", "output.interval=5",
+                f"numerics.density_diffusion_interface={interface}",
+                f"numerics.pressure_term={pressure_term}",
+                f"materials.sand.yield_pressure={yield_pressure}",
+                f"materials.sand.freeze_unyielded={'true' if freeze == 'on' else 'false'}"]
+    command = [sys.executable, "-m", "scoursph.cli", "run", str(SCENE), "--out", str(run),
+               "--threads", "1", "--quiet"] + [a for s in settings for a in ("--set", s)]
+    started = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True,
+                          env={**os.environ, "NUMBA_NUM_THREADS": "1"})
+    wall = time.perf_counter() - started
+    print(f"{run.name}: exit {done.returncode}, {wall:.0f} s wall "
+          f"{done.stdout.strip().splitlines()[-1] if done.stdout.strip() else done.stderr[-300:]}",
+          flush=True)
+    return run, wall
+
+
+def measure(run, dx):
+    """The rest state at every snapshot of a run."""
+    first = read_snapshot(run, 0)
+    return [rest_state(first, read_snapshot(run, k), dx, RHO_W, RHO_B, G)
+            for k in range(1, snapshot_count(run))]
+
+
+def row_of(case, states, wall):
+    dx, interface, freeze, pressure_term, yield_pressure = case
+    last = states[-1]
+    effective, water = np.abs(last.effective_error()), np.abs(last.water_error())
+    return {"dx_m": dx, "density_diffusion_interface": interface, "freeze_unyielded": freeze,
+            "pressure_term": pressure_term, "yield_pressure": yield_pressure,
+            "time_s": round(last.time, 3),
+            "sand_surface_shift_dx": last.sand_surface_shift / dx,
+            "water_surface_shift_dx": last.water_surface_shift / dx,
+            "largest_sand_surface_shift_dx": max(abs(s.sand_surface_shift) for s in states) / dx,
+            "largest_water_surface_shift_dx": max(abs(s.water_surface_shift) for s in states) / dx,
+            "top_row_effective_pressure_Pa": last.effective_pressure[0],
+            "top_row_submerged_weight_Pa": last.submerged_weight[0],
+            "largest_effective_pressure_error": effective.max(),
+            "largest_effective_pressure_error_below_top_row": effective[1:].max(),
+            "largest_water_pressure_error": water.max(),
+            "largest_water_pressure_error_below_top_row": water[1:].max(),
+            "wall_time_s": wall}
+
+
+def plot(series, path):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharex=True)
+    for name, (dx, states) in series.items():
+        t = [s.time for s in states]
+        line, = axes[0].plot(t, [s.sand_surface_shift / dx for s in states], label=name)
+        axes[1].plot(t, [s.water_surface_shift / dx for s in states], color=line.get_color())
+    for ax, what in zip(axes, ("sand surface", "water surface")):
+        ax.axhspan(-0.1, 0.1, color="0.9", label="target: within 0.1 dx")
+        ax.set(xlabel="t [s]", ylabel=f"{what} shift [dx]", title=f"{what}, bed at rest")
+    axes[0].legend(fontsize=6)
+    fig.suptitle("sediment_bed_still_water.yaml: d50 1.8 mm sand (rho_b 1990 kg/m^3) under "
+                 "0.1 m of still water; effective pressure = SPH p - pore p", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dx", type=float, nargs="+", default=[0.0125, 0.01, 0.005])
+    parser.add_argument("--interface", nargs="+",
+                        default=["same_phase", "pair_mean", "own_reference"])
+    parser.add_argument("--freeze", nargs="+", default=["on", "off"], choices=["on", "off"])
+    parser.add_argument("--pressure-term", nargs="+", default=["monaghan"])
+    parser.add_argument("--yield-pressure", nargs="+", default=["effective"])
+    parser.add_argument("--end-time", type=float, default=60.0)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--tag", default="", help="suffix of the CSV and PNG names")
+    args = parser.parse_args()
+    cases = list(itertools.product(args.dx, args.interface, args.freeze, args.pressure_term,
+                                   args.yield_pressure))
+    with ThreadPoolExecutor(args.jobs) as pool:
+        runs = list(pool.map(lambda c: run_case(*c, args.end_time), cases))
+    rows, series = [], {}
+    for case, (run, wall) in zip(cases, runs):
+        try:
+            states = measure(run, case[0])
+        except (OSError, KeyError, ValueError, IndexError) as error:
+            print(f"{run.name}: no measurement ({error})")
+            continue
+        rows.append(row_of(case, states, wall))
+        series[run.name] = (case[0], states)
+    table = pd.DataFrame(rows)
+    OUT.mkdir(parents=True, exist_ok=True)
+    table.to_csv(OUT / f"bed_at_rest{args.tag}.csv", index=False, float_format="%.4g")
+    plot(series, OUT / f"bed_at_rest{args.tag}.png")
+    with pd.option_context("display.width", 250, "display.max_columns", 30):
+        print(table.round(3).to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()

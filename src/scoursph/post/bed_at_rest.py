@@ -1,0 +1,84 @@
+"""How far a layered water-sediment tank at rest has left its rest state (mobile-bed checks).
+
+A bed under still water must stay put: its surface and the water surface where they started,
+the water hydrostatic, and the pressure that enters Eq. 4 of the paper (the effective
+pressure p' = p - p_pore) equal to the submerged weight of the bed above each row,
+(rho_b - rho_w) |g| d at depth d below the bed surface. Rows are the lattice rows of the
+first snapshot (particles followed by their persistent id), so a row is the same set of
+particles at every time. Surfaces are a row's mean z plus dx/2 (a particle centre lies dx/2
+below the surface it bounds). The pore pressure here is hydrostatic below the measured water
+surface, which is what both pore-pressure rules of ``sph.pore_pressure`` give at rest.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+PHASE_WATER, PHASE_SEDIMENT, KIND_FLUID = 0, 1, 0
+
+
+@dataclass
+class RestState:
+    """Departures from rest at one time. Lengths in m, pressures in Pa."""
+    time: float
+    sand_surface_shift: float        # top sand row's mean z, now - first snapshot
+    water_surface_shift: float       # top water row's mean z, now - first snapshot
+    sand_depth: np.ndarray           # depth of each sand row below the bed surface, top first
+    effective_pressure: np.ndarray   # row mean of p - rho_w |g| (eta - z)
+    submerged_weight: np.ndarray     # (rho_b - rho_w) |g| depth
+    water_depth: np.ndarray          # depth of each water row below the water surface, top first
+    water_pressure: np.ndarray       # row mean of p
+    water_hydrostatic: np.ndarray    # rho_w |g| depth
+
+    def effective_error(self) -> np.ndarray:
+        """p' / submerged weight - 1 per sand row, top first."""
+        return self.effective_pressure / self.submerged_weight - 1.0
+
+    def water_error(self) -> np.ndarray:
+        """p / rho_w g (eta - z) - 1 per water row, top first."""
+        return self.water_pressure / self.water_hydrostatic - 1.0
+
+
+def lattice_rows(first, phase: int, dx: float) -> dict:
+    """{pid: row index from the top (0 = top row)} of the fluid particles of ``phase`` in the
+    first snapshot."""
+    keep = (first.phase.values == phase) & (first.kind.values == KIND_FLUID)
+    z = first.z.values[keep]
+    level = np.round((z.max() - z) / dx).astype(int)
+    return dict(zip(first.pid.values[keep].tolist(), level.tolist()))
+
+
+def row_means(snapshot, rows: dict, names) -> dict:
+    """Row means of the snapshot's columns ``names`` over the particles listed in ``rows``,
+    top row first; particles no longer present are skipped."""
+    pid = snapshot.pid.values
+    present = np.array([p in rows for p in pid.tolist()])
+    level = np.array([rows[p] for p in pid[present].tolist()], dtype=int)
+    count = np.bincount(level)
+    filled = count > 0
+    return {name: (np.bincount(level, weights=snapshot[name].values[present])[filled]
+                   / count[filled]) for name in names}
+
+
+def rest_state(first, snapshot, dx: float, rho_water: float, rho_bed: float,
+               gravity: float) -> RestState:
+    """Departures from rest of ``snapshot`` against the ``first`` snapshot (module docstring).
+    gravity = |g| [m/s^2]."""
+    sand_rows = lattice_rows(first, PHASE_SEDIMENT, dx)
+    water_rows = lattice_rows(first, PHASE_WATER, dx)
+    sand0 = row_means(first, sand_rows, ["z"])["z"]
+    water0 = row_means(first, water_rows, ["z"])["z"]
+    sand = row_means(snapshot, sand_rows, ["z", "p"])
+    water = row_means(snapshot, water_rows, ["z", "p"])
+    bed_surface = sand["z"][0] + 0.5 * dx
+    water_surface = water["z"][0] + 0.5 * dx
+    sand_depth = bed_surface - sand["z"]
+    water_depth = water_surface - water["z"]
+    pore = rho_water * gravity * (water_surface - sand["z"])
+    return RestState(
+        time=float(snapshot.attrs["time"]),
+        sand_surface_shift=float(sand["z"][0] - sand0[0]),
+        water_surface_shift=float(water["z"][0] - water0[0]),
+        sand_depth=sand_depth, effective_pressure=sand["p"] - pore,
+        submerged_weight=(rho_bed - rho_water) * gravity * sand_depth,
+        water_depth=water_depth, water_pressure=water["p"],
+        water_hydrostatic=rho_water * gravity * water_depth)
