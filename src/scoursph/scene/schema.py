@@ -53,6 +53,10 @@ MATERIAL = {
                                                       "(sph/pore_pressure.py)"},
         "freeze_unyielded": {"type": "boolean", "default": True,
                              "description": "hold unyielded bed particles at rest"},
+        "freeze_above": {"enum": ["c2", "c3"], "default": "c2",
+                         "description": "the particles freezing may hold: sediment with "
+                                        "c > c2 (where Eq. 6 begins to blend in Eq. 4) or "
+                                        "c > c3 (where Eq. 6 is Eq. 4 alone)"},
     },
 }
 

@@ -58,6 +58,7 @@ class GranularPhase:
             self.pore_model = rule(d["x_min"], d["x_max"], scene.dx, pore_weight)
         self.pore = np.zeros(0)
         self.freeze = bool(prm["freeze_unyielded"])
+        self.freeze_above = self.c2 if prm["freeze_above"] == "c2" else self.c3
         self.static_limit = (rheology.submerged_gravity(scene.gravity, self.rho_g, rho_pore)
                              * self.sin_phi)
         self.mc_capped = np.zeros(0, dtype=np.int8)
@@ -104,7 +105,7 @@ class GranularPhase:
         n = s.n
         if self.freeze:
             self.frozen_count = rheology.freeze_unyielded(
-                n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.c2,
+                n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
                 self.mc_capped, s.ax, s.az, self.static_limit, s.frozen)
 
     def log_fields(self, model, s) -> dict:

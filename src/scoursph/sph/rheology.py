@@ -16,8 +16,8 @@ neighbours (water and sediment, as in the paper); wall particles are not materia
 neither sum. In Eq. 3 any common normalisation of W (the paper's renormalised W^) cancels
 between numerator and denominator, so the plain Wendland kernel is used.
 
-Freezing (issue 5, point 5; see docs/granular.md): a bed particle (sediment, c_i > c2) is held
-at rest when it is unyielded in both senses
+Freezing (issue 5, point 5; see docs/granular.md): a bed particle (sediment, c_i > c2, or
+c_i > c3 with freeze_above: c3) is held at rest when it is unyielded in both senses
   - by the flow: its uncapped Mohr-Coulomb viscosity exceeds eta_max, i.e. the stress that the
     capped law would carry, rho_g eta_max ||s||, is below the yield stress;
   - statically: the acceleration a_i that the force sweep computes for it (the reaction needed
@@ -106,17 +106,17 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
 
 
 @njit(parallel=True, cache=True)
-def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c2,
+def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
                      mc_unclamped_above_cap, ax, az, static_limit, frozen):
     """Freezing rule: frozen = 1 for unyielded bed particles (module docstring).
 
-    A bed particle is sediment with c > c2. It is held if its uncapped Eq. 4 exceeds eta_max
+    A bed particle is sediment with c > c_bed (c2 or c3, ``freeze_above``). It is held if its uncapped Eq. 4 exceeds eta_max
     and |a| <= static_limit = g' sin phi [m/s^2]. Returns the number held.
     """
     held = 0
     for i in prange(n):
         frozen[i] = 0
-        if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c2:
+        if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
             continue
         if mc_unclamped_above_cap[i] and ax[i] * ax[i] + az[i] * az[i] <= static_limit ** 2:
             frozen[i] = 1
