@@ -76,7 +76,14 @@ def wall_blocks(active_walls, neighbours, moving_count) -> WallBlocks:
 @njit(parallel=True, cache=True)
 def fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, block_width,
                      block_neighbours):
-    """Fill the arrays of ``wall_blocks``."""
+    """Fill the arrays of ``wall_blocks``.
+
+    A padding lane repeats its block's first wall (lane 0, always a real one: block b exists
+    because wall b * WALL_BLOCK does). It must name a wall of its own block, not a fixed one
+    such as the last active wall: numba's parfor pass hoists a loop-invariant read like
+    ``active_walls[n_active - 1]`` out of the prange, where it runs even when the loop has
+    no iteration, and with no active walls it read active_walls[-1] of an empty array.
+    """
     n_active = len(active_walls)
     n_blocks = lanes.shape[0]
     blocks_per_window = SORT_WINDOW // WALL_BLOCK
@@ -93,7 +100,7 @@ def fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, 
                     i = active_walls[start + order[a - start]]
                     count = moving_count[i]
                 else:                                  # padding lane: contributes nothing
-                    i = active_walls[n_active - 1]
+                    i = lanes[b, 0]
                     count = 0
                 lanes[b, lane] = i
                 lane_count[b, lane] = count
