@@ -11,7 +11,6 @@ never looks complete; a run that goes unstable keeps its last good checkpoint.
 import json
 import math
 import signal
-import subprocess
 import sys
 import time as clock
 from contextlib import contextmanager
@@ -22,9 +21,9 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
-from . import __version__
 from .io import RunLog, SnapshotWriter
 from .io.checkpoints import newest_checkpoint, read_checkpoint, write_checkpoint
+from .io.provenance import code_version
 from .io.records import RunRecords
 from .post.bed import bed_from_particles, scour_metrics_or_nan
 from .post.grid import GridSpec
@@ -50,21 +49,13 @@ class RunSummary:
     message: str = ""
 
 
-def git_revision() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True, cwd=Path(__file__).parent, timeout=5).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return ""
-
-
 def provenance(scene: Scene) -> dict:
-    """Attributes that every output of a run carries."""
+    """Attributes that every output of a run carries: the scene and the code version
+    (``io.provenance.code_version``: package version, git revision, source hash)."""
     return {
         "scene": yaml.safe_dump(scene.config, sort_keys=False),
         "config": json.dumps(scene.config),
-        "package_version": __version__,
-        "git_revision": git_revision(),
+        **code_version(),
         "solver_options": json.dumps({"h": scene.h, "sound_speed": scene.sound_speed,
                                       **scene.numerics}),
     }
@@ -261,7 +252,7 @@ def run_scene(scene: Scene, out_dir, progress: bool = True, checkpoint_dir=None,
         write_checkpoint(checkpoint_dir, step, {
             "scene_config": scene.config, "state": state, "model": model, "recorder": recorder,
             "t": t, "step": step, "next_snapshot": next_snapshot, "wall_time_s": wall,
-            "package_version": __version__})
+            "package_version": code_version()["package_version"]})
         recorder.records.write(records_partial, attrs, "running")
 
     started = clock.perf_counter()

@@ -2,7 +2,7 @@
 
 Layout of ``particles.h5`` (documented in docs/output-format.md):
     /                 attrs: scene (YAML), config (JSON), package_version, git_revision,
-                      solver_options (JSON), wall_time_s, status
+                      source_sha256, solver_options (JSON), wall_time_s, status
     /snapshots/NNNNNN attrs: time [s], step; datasets position (n, 2) [m], velocity (n, 2)
                       [m/s], rho [kg/m^3], p [Pa], mass [kg], phase, kind, pid, and with a
                       turbulence model k [m^2/s^2], eps [m^2/s^3]

@@ -22,7 +22,7 @@ import h5py
 import xarray as xr
 
 from .. import __version__
-from ..run import git_revision
+from ..io.provenance import git_revision
 
 PROVENANCE_KEYS = ("scene", "config", "package_version", "git_revision", "run_git_revision")
 
