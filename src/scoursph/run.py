@@ -251,8 +251,7 @@ def run_scene(scene: Scene, out_dir, progress: bool = True, checkpoint_dir=None,
     def checkpoint(wall):
         write_checkpoint(checkpoint_dir, step, {
             "scene_config": scene.config, "state": state, "model": model, "recorder": recorder,
-            "t": t, "step": step, "next_snapshot": next_snapshot, "wall_time_s": wall,
-            "package_version": code_version()["package_version"]})
+            "t": t, "step": step, "next_snapshot": next_snapshot, "wall_time_s": wall})
         recorder.records.write(records_partial, attrs, "running")
 
     started = clock.perf_counter()

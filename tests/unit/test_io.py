@@ -1,9 +1,16 @@
-"""Run directory: snapshots round-trip, provenance attributes, no finished-looking partial file."""
+"""Run directory: snapshots round-trip, provenance attributes, no finished-looking partial file;
+checkpoints refuse other code."""
 import json
+import pickle
+import subprocess
+import sys
 
 import numpy as np
+import pytest
 
-from scoursph.io import read_log, read_snapshot, run_attributes, snapshot_times
+from scoursph.io import checkpoints, read_log, read_snapshot, run_attributes, snapshot_times
+from scoursph.io.checkpoints import CheckpointError, read_checkpoint, write_checkpoint
+from scoursph.io.provenance import code_version, describe_code_version, source_hash
 from scoursph.run import run_scene
 from scoursph.scene import load_scene
 
@@ -43,3 +50,83 @@ def test_unstable_run_keeps_only_a_partial_file(tmp_path):
     assert summary.status == "unstable" and "density" in summary.message
     assert not (tmp_path / "particles.h5").exists()
     assert (tmp_path / "particles.h5.partial").exists()
+
+
+SCENE_CONFIG = {"name": "demo", "resolution": {"dx": 0.01}}
+OTHER_CODE = {"package_version": "0.0.1", "git_revision": "0badc0d",
+              "source_sha256": "f" * 64}
+OTHER_NAMED = "scoursph 0.0.1 (git 0badc0d, sources ffffffffffff)"   # describe_code_version
+
+
+def payload():
+    return {"scene_config": SCENE_CONFIG, "state": np.arange(5.0), "step": 7}
+
+
+def write_by_other_code(directory, monkeypatch):
+    with monkeypatch.context() as patch:
+        patch.setattr(checkpoints, "code_version", lambda: OTHER_CODE)
+        return write_checkpoint(directory, 7, payload())
+
+
+def test_a_checkpoint_of_the_same_code_resumes(tmp_path):
+    found = read_checkpoint(write_checkpoint(tmp_path, 7, payload()), SCENE_CONFIG)
+    assert found["step"] == 7 and np.array_equal(found["state"], np.arange(5.0))
+
+
+def test_a_checkpoint_of_other_code_is_refused_naming_both_versions(tmp_path, monkeypatch):
+    path = write_by_other_code(tmp_path, monkeypatch)
+    with pytest.raises(CheckpointError) as refused:
+        read_checkpoint(path, SCENE_CONFIG)
+    message = str(refused.value)
+    assert "\n" not in message
+    assert OTHER_NAMED in message and describe_code_version(code_version()) in message
+
+
+def test_the_code_version_is_checked_before_the_payload_is_unpickled(tmp_path):
+    # a payload that this code could not unpickle: the refusal names the versions all the same
+    path = tmp_path / "checkpoint_000000007.pkl"
+    path.write_bytes(pickle.dumps({"code_version": OTHER_CODE, "scene_config": SCENE_CONFIG})
+                     + b"not a pickle")
+    with pytest.raises(CheckpointError, match="was written by scoursph 0.0.1"):
+        read_checkpoint(path, SCENE_CONFIG)
+
+
+def test_an_old_checkpoint_without_a_code_version_is_refused(tmp_path):
+    path = tmp_path / "checkpoint_000000007.pkl"           # one pickle, as written before
+    path.write_bytes(pickle.dumps({**payload(), "package_version": "0.1.0"}))
+    with pytest.raises(CheckpointError, match="records no code version"):
+        read_checkpoint(path, SCENE_CONFIG)
+
+
+def test_the_source_hash_follows_the_py_files_only(tmp_path):
+    trees = []
+    for name in ("a", "b"):
+        tree = tmp_path / name
+        (tree / "sub").mkdir(parents=True)
+        (tree / "m.py").write_text("x = 1\n")
+        (tree / "sub" / "n.py").write_text("y = 2\n")
+        trees.append(tree)
+    same = source_hash(trees[0])
+    assert len(same) == 64 and source_hash(trees[1]) == same
+    (trees[1] / "sub" / "__pycache__").mkdir()
+    (trees[1] / "sub" / "__pycache__" / "n.cpython-311.pyc").write_bytes(b"compiled")
+    (trees[1] / "notes.txt").write_text("not code")
+    assert source_hash(trees[1]) == same
+    (trees[1] / "sub" / "n.py").write_text("y = 3\n")           # an uncommitted edit
+    assert source_hash(trees[1]) != same
+    # a file moved between directories with the same bytes changes the hash too
+    (trees[0] / "sub" / "n.py").rename(trees[0] / "n.py")
+    assert source_hash(trees[0]) != same
+
+
+@pytest.mark.parametrize("command", [["scoursph.cli", "run", "SCENE", "--out", "OUT"],
+                                     ["scoursph.steps.run_sph", "SCENE", "OUT"]])
+def test_resuming_other_code_prints_one_line_and_exits_2(tmp_path, monkeypatch, command):
+    write_by_other_code(tmp_path / "ckpt", monkeypatch)
+    where = {"SCENE": str(SCENES / "hydrostatic.yaml"), "OUT": str(tmp_path / "run")}
+    result = subprocess.run([sys.executable, "-m", *(where.get(a, a) for a in command),
+                             "--checkpoint-dir", str(tmp_path / "ckpt"), "--resume"],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and OTHER_NAMED in lines[0], result.stderr
