@@ -32,6 +32,8 @@ import pandas as pd
 
 from scoursph.io import read_snapshot, snapshot_count
 from scoursph.post.bed_at_rest import rest_state
+from scoursph.scene import load_scene
+from scoursph.sph.granular import yield_pressure_of
 
 REPO = Path(__file__).resolve().parents[1]
 SCENE = REPO / "config/scenes/sediment_bed_still_water.yaml"
@@ -43,7 +45,7 @@ def case_name(dx, interface, freeze, pressure_term, yield_pressure):
     return f"dx{dx * 1000:g}mm_{interface}_freeze-{freeze}_{pressure_term}_{yield_pressure}"
 
 
-def run_case(dx, interface, freeze, pressure_term, yield_pressure, end_time):
+def run_case(dx, interface, freeze, pressure_term, yield_pressure, end_time, reuse=False):
     run = OUT / "bed_at_rest" / case_name(dx, interface, freeze, pressure_term, yield_pressure)
     settings = [f"resolution.dx={dx}", f"output.end_time={end_time}", "output.interval=5",
                 f"numerics.density_diffusion_interface={interface}",
@@ -52,6 +54,9 @@ def run_case(dx, interface, freeze, pressure_term, yield_pressure, end_time):
                 f"materials.sand.freeze_unyielded={'true' if freeze == 'on' else 'false'}"]
     command = [sys.executable, "-m", "scoursph.cli", "run", str(SCENE), "--out", str(run),
                "--threads", "1", "--quiet"] + [a for s in settings for a in ("--set", s)]
+    if reuse and (run / "particles.h5").exists():
+        print(f"{run.name}: reused", flush=True)
+        return run, float("nan"), settings
     started = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True,
                           env={**os.environ, "NUMBA_NUM_THREADS": "1"})
@@ -59,17 +64,22 @@ def run_case(dx, interface, freeze, pressure_term, yield_pressure, end_time):
     print(f"{run.name}: exit {done.returncode}, {wall:.0f} s wall "
           f"{done.stdout.strip().splitlines()[-1] if done.stdout.strip() else done.stderr[-300:]}",
           flush=True)
-    return run, wall
+    return run, wall, settings
 
 
-def measure(run, dx):
-    """The rest state at every snapshot of a run."""
+def measure(run, dx, settings):
+    """The rest state at every snapshot of a run: with the SPH pressure less the pore
+    pressure, and with the pressure the model's Eq. 4 takes (last snapshot)."""
     first = read_snapshot(run, 0)
-    return [rest_state(first, read_snapshot(run, k), dx, RHO_W, RHO_B, G)
-            for k in range(1, snapshot_count(run))]
+    states = [rest_state(first, read_snapshot(run, k), dx, RHO_W, RHO_B, G)
+              for k in range(1, snapshot_count(run))]
+    last = read_snapshot(run, snapshot_count(run) - 1)
+    eq4 = yield_pressure_of(load_scene(SCENE, settings),
+                            *(last[name].values for name in ("x", "z", "p", "phase", "kind")))
+    return states, rest_state(first, last, dx, RHO_W, RHO_B, G, eq4)
 
 
-def row_of(case, states, wall):
+def row_of(case, states, eq4, wall):
     dx, interface, freeze, pressure_term, yield_pressure = case
     last = states[-1]
     effective, water = np.abs(last.effective_error()), np.abs(last.water_error())
@@ -84,6 +94,8 @@ def row_of(case, states, wall):
             "top_row_submerged_weight_Pa": last.submerged_weight[0],
             "largest_effective_pressure_error": effective.max(),
             "largest_effective_pressure_error_below_top_row": effective[1:].max(),
+            "top_row_eq4_pressure_Pa": eq4.effective_pressure[0],
+            "largest_eq4_pressure_error": np.abs(eq4.effective_error()).max(),
             "largest_water_pressure_error": water.max(),
             "largest_water_pressure_error_below_top_row": water[1:].max(),
             "wall_time_s": wall}
@@ -116,19 +128,21 @@ def main():
     parser.add_argument("--end-time", type=float, default=60.0)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--tag", default="", help="suffix of the CSV and PNG names")
+    parser.add_argument("--reuse", action="store_true",
+                        help="measure a case's finished run directory instead of rerunning it")
     args = parser.parse_args()
     cases = list(itertools.product(args.dx, args.interface, args.freeze, args.pressure_term,
                                    args.yield_pressure))
     with ThreadPoolExecutor(args.jobs) as pool:
-        runs = list(pool.map(lambda c: run_case(*c, args.end_time), cases))
+        runs = list(pool.map(lambda c: run_case(*c, args.end_time, args.reuse), cases))
     rows, series = [], {}
-    for case, (run, wall) in zip(cases, runs):
+    for case, (run, wall, settings) in zip(cases, runs):
         try:
-            states = measure(run, case[0])
+            states, eq4 = measure(run, case[0], settings)
         except (OSError, KeyError, ValueError, IndexError) as error:
             print(f"{run.name}: no measurement ({error})")
             continue
-        rows.append(row_of(case, states, wall))
+        rows.append(row_of(case, states, eq4, wall))
         series[run.name] = (case[0], states)
     table = pd.DataFrame(rows)
     OUT.mkdir(parents=True, exist_ok=True)

@@ -230,6 +230,11 @@ def test_a_scene_with_sediment_has_the_paper_defaults():
     # paper Sect. 3.1: chi = 10 Pa, phi = 41 deg, eta_max = 0.01 m^2/s; c_f = 0.01; Eq. 6 c's
     assert (g.cohesion, g.eta_max, g.c_f, (g.c1, g.c2, g.c3)) == (10.0, 0.01, 0.01, (C1, C2, C3))
     assert abs(math.degrees(math.asin(g.sin_phi)) - 41.0) < 1e-12
-    # effective pressure: pore pressure rho_w |g| under the local free surface
-    assert isinstance(g.pore_model, LocalSurfacePorePressure)
+    # the pressure of Eq. 4: the submerged weight of the bed above, (rho_b - rho_w) |g| depth
+    assert g.pore_model is None
+    assert abs(g.skeleton_model.submerged_weight - (1990.0 - 1000.0) * 9.81) < 1e-9
+    # yield_pressure: effective, pore pressure rho_w |g| under the local free surface
+    config["materials"]["sand"]["yield_pressure"] = "effective"
+    g = [c for c in build_components(scene_from_dict(config)) if isinstance(c, GranularPhase)][0]
+    assert isinstance(g.pore_model, LocalSurfacePorePressure) and g.skeleton_model is None
     assert abs(g.pore_model.pore_weight - 1000.0 * 9.81) < 1e-9

@@ -91,3 +91,30 @@ def test_capped_viscosity_alone_does_not_hold_the_mild_slope(tmp_path_factory):
     print(f"25 deg without freezing: largest displacement {moved.max() / DX:.1f} dx, face "
           f"{face_angle(last):.1f} deg")
     assert moved.max() > 5.0 * DX          # measured 12.6 dx in 1.5 s: it flows out flat
+
+
+@pytest.mark.slow
+def test_mild_slope_holds_for_60_s(tmp_path_factory):
+    # mobile-bed issue, section 1: a submerged 25 deg bank (phi = 41 deg) does not creep
+    # beyond 0.5 dx in 60 s with the scene defaults
+    first, last = run(tmp_path_factory, "sediment_slope_mild", "output.end_time=60.0",
+                      "output.interval=10.0")
+    moved = displacement(first, last)
+    print(f"25 deg, 60 s: largest displacement {moved.max() / DX:.3f} dx, "
+          f"{int((moved > 0.5 * DX).sum())} of {moved.size} moved > 0.5 dx, "
+          f"face {face_angle(first):.1f} -> {face_angle(last):.1f} deg")
+    assert moved.max() < 0.5 * DX
+
+
+@pytest.mark.slow
+def test_50_degree_slope_fails(tmp_path_factory):
+    # 9 deg above the friction angle: the face must slump (more than a particle, a tenth of
+    # the bank's particles beyond 0.5 dx) and flatten towards phi within 60 s
+    first, last = run(tmp_path_factory, "sediment_slope_50deg", "output.end_time=60.0",
+                      "output.interval=10.0")
+    moved = displacement(first, last)
+    print(f"50 deg, 60 s: largest displacement {moved.max() / DX:.2f} dx, "
+          f"{int((moved > 0.5 * DX).sum())} of {moved.size} moved > 0.5 dx, "
+          f"face {face_angle(first):.1f} -> {face_angle(last):.1f} deg")
+    assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
+    assert face_angle(last) < face_angle(first) - 4.0

@@ -60,25 +60,31 @@ def row_means(snapshot, rows: dict, names) -> dict:
 
 
 def rest_state(first, snapshot, dx: float, rho_water: float, rho_bed: float,
-               gravity: float) -> RestState:
+               gravity: float, yield_pressure=None) -> RestState:
     """Departures from rest of ``snapshot`` against the ``first`` snapshot (module docstring).
-    gravity = |g| [m/s^2]."""
+    gravity = |g| [m/s^2]. yield_pressure: the pressure that Eq. 4 takes [Pa], one value per
+    particle of ``snapshot`` (the model's, e.g. ``sph.bed_depth``); by default the SPH
+    pressure less the hydrostatic pore pressure under the measured water surface."""
     sand_rows = lattice_rows(first, PHASE_SEDIMENT, dx)
     water_rows = lattice_rows(first, PHASE_WATER, dx)
     sand0 = row_means(first, sand_rows, ["z"])["z"]
     water0 = row_means(first, water_rows, ["z"])["z"]
-    sand = row_means(snapshot, sand_rows, ["z", "p"])
+    if yield_pressure is not None:
+        snapshot = snapshot.assign(yield_pressure=("particle", np.asarray(yield_pressure)))
+    sand = row_means(snapshot, sand_rows,
+                     ["z", "p"] + ([] if yield_pressure is None else ["yield_pressure"]))
     water = row_means(snapshot, water_rows, ["z", "p"])
     bed_surface = sand["z"][0] + 0.5 * dx
     water_surface = water["z"][0] + 0.5 * dx
     sand_depth = bed_surface - sand["z"]
     water_depth = water_surface - water["z"]
     pore = rho_water * gravity * (water_surface - sand["z"])
+    effective = sand["p"] - pore if yield_pressure is None else sand["yield_pressure"]
     return RestState(
         time=float(snapshot.attrs["time"]),
         sand_surface_shift=float(sand["z"][0] - sand0[0]),
         water_surface_shift=float(water["z"][0] - water0[0]),
-        sand_depth=sand_depth, effective_pressure=sand["p"] - pore,
+        sand_depth=sand_depth, effective_pressure=effective,
         submerged_weight=(rho_bed - rho_water) * gravity * sand_depth,
         water_depth=water_depth, water_pressure=water["p"],
         water_hydrostatic=rho_water * gravity * water_depth)

@@ -37,7 +37,7 @@ MATERIAL = {
                                        "exclusiveMaximum": 1},
             "minItems": 3, "maxItems": 3, "default": [0.3, 0.6, 0.99],
             "description": "c1 < c2 < c3 of the viscosity blend, Eq. 6 [-]"},
-        "yield_pressure": {"enum": ["effective", "bed_depth", "total"], "default": "effective",
+        "yield_pressure": {"enum": ["bed_depth", "effective", "total"], "default": "bed_depth",
                            "description": "pressure in Eq. 4: the SPH pressure less the pore "
                                           "pressure (effective), the submerged weight of the "
                                           "bed above the particle (bed_depth, "
@@ -280,7 +280,7 @@ NUMERICS_DEFAULTS = {
     "courant": 0.25,
     "xsph": 0.01,
     "density_diffusion": 0.1,
-    "density_diffusion_interface": "own_reference",
+    "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",

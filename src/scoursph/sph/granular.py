@@ -18,7 +18,7 @@ from . import rheology
 from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
-from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
+from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, ParticleState
 
 
 class GranularPhase:
@@ -80,6 +80,13 @@ class GranularPhase:
         if self.skeleton_model is not None:
             self.skeleton_model.update(s, KIND_FLUID, KIND_WALL, self.skeleton)
 
+    def yield_pressure(self, s) -> np.ndarray:
+        """The pressure that Eq. 4 takes for the live particles [Pa], as of the last
+        ``save_step_start``: the SPH pressure less the pore pressure, or the skeleton pressure
+        from the bed depth."""
+        pressure = s.p if self.skeleton_model is None else self.skeleton
+        return pressure[:s.n] - self.pore[:s.n]
+
     def initialise(self, model, s) -> None:
         self.save_step_start(model, s)
 
@@ -112,3 +119,14 @@ class GranularPhase:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
         return {"n_frozen": int(self.frozen_count),
                 "granular_nu_max_m2_s": float(s.live("nu")[sediment].max(initial=0.0))}
+
+
+def yield_pressure_of(scene, x, z, p, phase, kind) -> np.ndarray:
+    """The pressure that Eq. 4 takes [Pa] for particles given as arrays (a snapshot, say),
+    with the scene's rule (``GranularPhase.yield_pressure``)."""
+    s = ParticleState.allocate(len(x))
+    s.append(x=np.asarray(x), z=np.asarray(z), p=np.asarray(p), phase=np.asarray(phase),
+             kind=np.asarray(kind))
+    granular = GranularPhase(scene)
+    granular.save_step_start(None, s)
+    return granular.yield_pressure(s)
