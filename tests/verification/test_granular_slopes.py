@@ -93,28 +93,28 @@ def test_capped_viscosity_alone_does_not_hold_the_mild_slope(tmp_path_factory):
     assert moved.max() > 5.0 * DX          # measured 12.6 dx in 1.5 s: it flows out flat
 
 
+def bank_over_60_s(tmp_path_factory, name, label):
+    """Displacements [m] of a bank's particles over 60 s and its face angles (printed)."""
+    first, last = run(tmp_path_factory, name, "output.end_time=60.0", "output.interval=10.0")
+    moved = displacement(first, last)
+    print(f"{label}, 60 s: largest displacement {moved.max() / DX:.3f} dx, "
+          f"{int((moved > 0.5 * DX).sum())} of {moved.size} moved > 0.5 dx, "
+          f"face {face_angle(first):.1f} -> {face_angle(last):.1f} deg")
+    return moved, face_angle(first), face_angle(last)
+
+
 @pytest.mark.slow
 def test_mild_slope_holds_for_60_s(tmp_path_factory):
     # mobile-bed issue, section 1: a submerged 25 deg bank (phi = 41 deg) does not creep
     # beyond 0.5 dx in 60 s with the scene defaults
-    first, last = run(tmp_path_factory, "sediment_slope_mild", "output.end_time=60.0",
-                      "output.interval=10.0")
-    moved = displacement(first, last)
-    print(f"25 deg, 60 s: largest displacement {moved.max() / DX:.3f} dx, "
-          f"{int((moved > 0.5 * DX).sum())} of {moved.size} moved > 0.5 dx, "
-          f"face {face_angle(first):.1f} -> {face_angle(last):.1f} deg")
+    moved, _, _ = bank_over_60_s(tmp_path_factory, "sediment_slope_mild", "25 deg")
     assert moved.max() < 0.5 * DX
 
 
 @pytest.mark.slow
 def test_50_degree_slope_fails(tmp_path_factory):
-    # 9 deg above the friction angle: the face must slump (more than a particle, a tenth of
-    # the bank's particles beyond 0.5 dx) and flatten towards phi within 60 s
-    first, last = run(tmp_path_factory, "sediment_slope_50deg", "output.end_time=60.0",
-                      "output.interval=10.0")
-    moved = displacement(first, last)
-    print(f"50 deg, 60 s: largest displacement {moved.max() / DX:.2f} dx, "
-          f"{int((moved > 0.5 * DX).sum())} of {moved.size} moved > 0.5 dx, "
-          f"face {face_angle(first):.1f} -> {face_angle(last):.1f} deg")
+    # 9 deg above the friction angle: the face must slump (more than a particle, 15 of the
+    # bank's particles beyond 0.5 dx, as for the 60 deg bank) and flatten by 4 deg in 60 s
+    moved, before, after = bank_over_60_s(tmp_path_factory, "sediment_slope_50deg", "50 deg")
     assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
-    assert face_angle(last) < face_angle(first) - 4.0
+    assert after < before - 4.0
