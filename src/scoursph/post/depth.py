@@ -1,30 +1,17 @@
 """Open-channel quantities from particles: water depth, depth-averaged velocity, jump toe.
 
-The depth at x is the top of the water column in a bin of width ``bin_width`` (highest water
-particle centre + dx/2) minus the bed elevation; the depth-averaged velocity is the mean u of
-the water particles in the bin. The momentum function per unit width and density,
-M(x) = int (p/rho + u^2) dz [m^3/s^2], is summed over the particles of a bin (area m/rho each);
+The depth profile is the solver's (``sph/free_surface.py``, re-exported here: the outflow
+buffer and the tailgate hold the depth by the same measure that the diagnostics report).
+The momentum function per unit width and density, M(x) = int (p/rho + u^2) dz [m^3/s^2], is summed over the particles of a bin (area m/rho each);
 between two sections of a jump on a frictionless horizontal bed it is conserved (Belanger).
 Units: m, m/s, m^3/s^2.
 """
 import numpy as np
 
+from ..sph.free_surface import depth_profile, first_deeper_than
 
-def depth_profile(x, z, u, bins, bed: float, dx: float):
-    """Depth h(x) [m] and depth-averaged velocity U(x) [m/s] at the bin centres (NaN where a
-    bin holds no water)."""
-    index = np.digitize(x, bins) - 1
-    nbin = len(bins) - 1
-    inside = (index >= 0) & (index < nbin)
-    index = index[inside]
-    top = np.full(nbin, -np.inf)
-    np.maximum.at(top, index, z[inside])
-    count = np.bincount(index, minlength=nbin)
-    total_u = np.bincount(index, weights=u[inside], minlength=nbin)
-    filled = count > 0
-    depth = np.where(filled, top + 0.5 * dx - bed, np.nan)
-    velocity = np.where(filled, total_u / np.maximum(count, 1), np.nan)
-    return 0.5 * (bins[:-1] + bins[1:]), depth, velocity
+__all__ = ["belanger_ratio", "depth_crossing", "depth_profile", "first_deeper_than",
+           "jump_toe", "momentum_function_profile"]
 
 
 def momentum_function_profile(x, u, p, rho, mass, bins):
@@ -62,9 +49,3 @@ def depth_crossing(centres, depth, threshold: float) -> float:
         return float(centres[k])
     share = (threshold - depth[k - 1]) / (depth[k] - depth[k - 1])
     return float(centres[k - 1] + share * (centres[k] - centres[k - 1]))
-
-
-def first_deeper_than(centres, depth, threshold: float) -> float:
-    """First bin centre where the depth exceeds threshold [m] (NaN if none)."""
-    above = np.flatnonzero(depth > threshold)
-    return float(centres[above[0]]) if above.size else float("nan")

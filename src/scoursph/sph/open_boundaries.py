@@ -39,8 +39,8 @@ the run, to compare with the sequent depth of the Belanger equation.
 import numpy as np
 from numba import njit
 
-from ..post.depth import depth_profile, first_deeper_than
 from .eos import density_from_pressure
+from .free_surface import depth_profile, first_deeper_than
 from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT, PHASE_WATER
 from .turbulence import inflow_turbulence
 

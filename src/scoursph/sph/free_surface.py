@@ -1,0 +1,37 @@
+"""Water depth from particles: the top of the water column in bins along x. Units: m, m/s.
+
+The depth at x is the top of the water column in a bin of width ``bin_width`` (highest water
+particle centre + dx/2) minus the bed elevation; the depth-averaged velocity is the mean u of
+the water particles in the bin.
+
+Home: the solver needs this measure at run time (the outflow buffer's depth law and the
+tailgate's toe, ``sph/open_boundaries.py``), and post-processing needs the same measure to
+report the depth those controls hold. ``sph`` may not import ``post`` (DESIGN.md, Sect. 1),
+so the function lives here and ``post.depth`` re-exports it: one definition of the depth, so
+that a diagnostic measures exactly what the controller holds. It is plain NumPy with no solver
+state, the same kind of exception to "post uses nothing of the solver" as ``sph.kernel``.
+"""
+import numpy as np
+
+
+def depth_profile(x, z, u, bins, bed: float, dx: float):
+    """Depth h(x) [m] and depth-averaged velocity U(x) [m/s] at the bin centres (NaN where a
+    bin holds no water)."""
+    index = np.digitize(x, bins) - 1
+    nbin = len(bins) - 1
+    inside = (index >= 0) & (index < nbin)
+    index = index[inside]
+    top = np.full(nbin, -np.inf)
+    np.maximum.at(top, index, z[inside])
+    count = np.bincount(index, minlength=nbin)
+    total_u = np.bincount(index, weights=u[inside], minlength=nbin)
+    filled = count > 0
+    depth = np.where(filled, top + 0.5 * dx - bed, np.nan)
+    velocity = np.where(filled, total_u / np.maximum(count, 1), np.nan)
+    return 0.5 * (bins[:-1] + bins[1:]), depth, velocity
+
+
+def first_deeper_than(centres, depth, threshold: float) -> float:
+    """First bin centre where the depth exceeds threshold [m] (NaN if none)."""
+    above = np.flatnonzero(depth > threshold)
+    return float(centres[above[0]]) if above.size else float("nan")
