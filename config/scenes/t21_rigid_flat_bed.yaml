@@ -34,7 +34,7 @@ walls:
 inflow:
   - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686}
 outflow:
-  - {x: 1.2, bed: 0.0, depth: 0.056}
+  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
 turbulence:
   model: k_epsilon
   velocity_scale: 0.686          # U_c

@@ -175,6 +175,16 @@ SCENE_SCHEMA = {
                 "x": {**NUMBER, "description": "upstream end of the buffer [m]"},
                 "bed": {**NUMBER, "description": "bed elevation under the buffer [m]"},
                 "depth": {**POSITIVE, "description": "outlet depth h2 for the hydrostatic pressure [m]"},
+                "velocity": {
+                    "enum": ["zero_gradient", "hold_depth"],
+                    "description": "the buffer's velocity: zero_gradient (default), the mean u of "
+                                   "the strip upstream, so the outflow follows the arriving depth "
+                                   "and sets no level; hold_depth, that u plus a proportional-"
+                                   "integral offset on the strip's depth minus the outlet depth, "
+                                   "gain sqrt(g/h2), which holds the outlet depth "
+                                   "(sph/buffer_laws.py)"},
+                "reset_time": {**POSITIVE, "description": "integral time of hold_depth [s] "
+                                                          "(default 2)"},
                 "tailgate": {
                     "type": "object", "additionalProperties": False,
                     "required": ["toe_at", "toe_depth"],

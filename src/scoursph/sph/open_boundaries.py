@@ -20,8 +20,12 @@ Outflow: fluid particles that pass x_out enter a buffer at least 2h wide, where 
 the mean horizontal velocity of the fluid in the strip of the same width just upstream (zero
 gradient; vertical velocity zero), keep their k and eps, and take the hydrostatic pressure of
 the outlet depth h2. (Freezing each particle's velocity at entry instead let the hydraulic
-jump's domain gain 8 kg/m/s of its 57 kg/m/s inflow, and the jump drifted into the inlet.) particles that leave the buffer are removed
-and counted (``n_removed``, ``removed_mass_kg_per_m`` in log.jsonl).
+jump's domain gain 8 kg/m/s of its 57 kg/m/s inflow, and the jump drifted into the inlet.)
+That copy sets no level: any depth passes any discharge. With ``velocity: hold_depth`` the
+buffer moves at the strip's velocity plus a proportional-integral offset on the strip's depth
+minus the outlet depth (``sph/buffer_laws.DepthHold``; logged as ``strip_depth_m`` and
+``outlet_velocity_offset_m_s``), which holds the outlet depth. Particles that leave the buffer
+are removed and counted (``n_removed``, ``removed_mass_kg_per_m`` in log.jsonl).
 
 Tailgate (optional ``tailgate`` block of an outflow): a hydraulic jump's toe is neutrally
 placed for a given tailwater, so a small loss of momentum upstream (bed friction, the
@@ -39,6 +43,7 @@ the run, to compare with the sequent depth of the Belanger equation.
 import numpy as np
 from numba import njit
 
+from .buffer_laws import DepthHold
 from .eos import density_from_pressure
 from .free_surface import depth_profile, first_deeper_than
 from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT, PHASE_WATER
@@ -113,11 +118,12 @@ def inflow_crossings(n, kind, fluid_kind, inflow_kind, x, z, mass, x_in, bed, dz
 
 @njit(cache=True)
 def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, phase, x_out,
-                      width, bed):
+                      width, bed, offset):
     """One pass of the outflow's end of step: fluid past x_out joins the buffer, buffer
     particles back upstream of x_out rejoin the fluid, and the buffer takes the mean u of the
     water above the outlet's bed in the strip of the buffer's width upstream of x_out (if
-    there is water there). Returns the number of buffer particles past the buffer's end."""
+    there is water there) plus ``offset`` [m/s] (the depth law; 0 for zero gradient), never
+    below 0. Returns the number of buffer particles past the buffer's end."""
     strip_sum = 0.0
     strip_count = 0
     for i in range(n):
@@ -132,7 +138,7 @@ def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, p
     for i in range(n):
         if kind[i] == outflow_kind:
             if strip_count > 0:
-                u[i] = mean
+                u[i] = max(mean + offset, 0.0)
             if x[i] < x_out:
                 kind[i] = fluid_kind
             elif x[i] >= x_out + width:
@@ -243,8 +249,11 @@ class OutflowBuffer:
         self.removed = 0
         self.removed_mass = 0.0
         self.removed_sediment_mass = 0.0     # of removed_mass [kg/m]
+        self.dx = scene.dx
         gate = spec.get("tailgate")
         self.tailgate = Tailgate(gate, self.depth, self.bed, scene.dx, self.x_out) if gate else None
+        self.hold = (DepthHold(self.depth, self.gravity, spec.get("reset_time", 2.0))
+                     if spec.get("velocity", "zero_gradient") == "hold_depth" else None)
 
     @property
     def outlet_depth(self) -> float:
@@ -255,15 +264,31 @@ class OutflowBuffer:
         move_outflow(s.n, s.kind, KIND_OUTFLOW, s.x, s.x_old, s.u, s.w, s.z, s.rho, s.rho_ref,
                      fraction_dt, self.bed + self.outlet_depth, self.gravity, self.sound_speed)
 
+    def strip_depth(self, s) -> float:
+        """Mean over the dx-wide bins of the strip upstream of x_out of the water depth above
+        the outlet's bed [m] (NaN if the strip holds no water)."""
+        x, z = s.live("x"), s.live("z")
+        strip = ((s.live("kind") == KIND_FLUID) & (s.live("phase") == PHASE_WATER)
+                 & (x >= self.x_out - self.width) & (x < self.x_out) & (z > self.bed))
+        if not strip.any():
+            return float("nan")
+        bins = self.x_out - self.width + self.dx * np.arange(round(self.width / self.dx) + 1)
+        _, depth, _ = depth_profile(x[strip], z[strip], np.zeros(int(strip.sum())), bins,
+                                    self.bed, self.dx)
+        return float(np.nanmean(depth))
+
     def end_of_step(self, model, s):
         if self.tailgate:
             self.tailgate.update(s, model.last_dt)
+        offset = 0.0
+        if self.hold:
+            offset = self.hold.update(self.strip_depth(s), self.outlet_depth, model.last_dt)
         # zero gradient: the buffer moves at the mean velocity of the water in the strip of
         # the same width just upstream, so the outflow follows the interior flow rate. Water
         # only, above the outlet's bed: a sand bed at rest in the strip (T21's end sill) held
         # the buffer still, nothing left the domain and the tailwater rose to 0.12 m
         if outflow_crossings(s.n, s.kind, KIND_FLUID, KIND_OUTFLOW, PHASE_WATER, s.x, s.z,
-                             s.u, s.phase, self.x_out, self.width, self.bed):
+                             s.u, s.phase, self.x_out, self.width, self.bed, offset):
             leaving = (s.live("kind") == KIND_OUTFLOW) & (s.live("x") >= self.x_out + self.width)
             self.removed += int(leaving.sum())
             self.removed_mass += float(s.live("mass")[leaving].sum())
@@ -276,6 +301,9 @@ class OutflowBuffer:
                   "removed_sediment_mass_kg_per_m": self.removed_sediment_mass}
         if self.tailgate:
             fields.update(outlet_depth_m=self.tailgate.depth, toe_m=self.tailgate.toe)
+        if self.hold:
+            fields.update(strip_depth_m=self.hold.depth,
+                          outlet_velocity_offset_m_s=self.hold.offset)
         return fields
 
 
