@@ -32,7 +32,7 @@ fluid:
 walls:
   - {polyline: [[-0.15, 0.0], [1.35, 0.0]]}      # the crest level, inlet to outlet
 inflow:
-  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686}
+  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686, regulation: net_discharge}
 outflow:
   - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
 turbulence:

@@ -1,19 +1,21 @@
 """Control laws of the open boundaries (sph/buffer_laws.py) and the outflow buffer's depth
-measure. References: closed-form responses of the laws, the closed-form steady state of a
-level-pool reach and the depth of a constructed lattice."""
+measure. References: closed-form responses of the laws, closed-form steady states of a
+level-pool reach and of a constant backflow, and the depth of a constructed lattice."""
 import math
 
 import numpy as np
 import pytest
 
 from scoursph.scene import load_scene
-from scoursph.sph.buffer_laws import DEPTH_FILTER_TIME, DepthHold
+from scoursph.sph.buffer_laws import (DEPTH_FILTER_TIME, INLET_RANGE, DepthHold,
+                                      regulated_inflow_velocity)
 from scoursph.sph.open_boundaries import OutflowBuffer
 from scoursph.sph.state import KIND_FLUID, PHASE_WATER
 
 from ..conftest import SCENES
 
 G, H2, Q = 9.81, 0.056, 0.0329            # T21: h2 [m], q [m^2/s] (Table 1, Sect. 3.1)
+RHO, U_C, H1 = 1000.0, 0.686, 0.048
 
 
 def test_proportional_gain_is_the_gravity_wave_discharge():
@@ -91,3 +93,24 @@ def test_strip_depth_is_the_lattice_depth():
     outlet = OutflowBuffer(scene.config["outflow"][0], scene)
     assert outlet.hold is not None
     assert outlet.strip_depth(Strip(0.008, H2, 0.9, 1.4)) == pytest.approx(H2, abs=1e-12)
+
+
+def test_inflow_velocity_is_raised_by_the_mass_owed_and_held_in_range():
+    """U_b = U_c + D / (rho h1 T): 1.5 kg/m owed over 1 s adds 1.5 / 48 m/s."""
+    assert regulated_inflow_velocity(U_C, 1.5, RHO, H1, 1.0) == pytest.approx(U_C + 1.5 / 48.0)
+    assert regulated_inflow_velocity(U_C, 1e6, RHO, H1, 1.0) == INLET_RANGE[1] * U_C
+    assert regulated_inflow_velocity(U_C, -1e6, RHO, H1, 1.0) == INLET_RANGE[0] * U_C
+
+
+def test_regulated_inlet_delivers_the_target_net_of_a_steady_backflow():
+    """Backflow b = 2 kg/m/s (6 % of rho U_c h1): after t >> T the net rate equals the target
+    (1e-6 relative) and the mass still owed is the closed form D = b T."""
+    target, back, regulation_time, dt = RHO * U_C * H1, 2.0, 1.0, 1e-3
+    entered, deficit, velocity = 0.0, 0.0, U_C
+    for step in range(1, 30001):
+        entered += RHO * velocity * H1 * dt
+        deficit = target * step * dt - (entered - back * step * dt)
+        velocity = regulated_inflow_velocity(U_C, deficit, RHO, H1, regulation_time)
+    net = RHO * velocity * H1 - back
+    assert net == pytest.approx(target, rel=1e-6)
+    assert deficit == pytest.approx(back * regulation_time, rel=1e-3)

@@ -166,6 +166,14 @@ SCENE_SCHEMA = {
                 "bed": {**NUMBER, "description": "bed elevation under the buffer [m]"},
                 "depth": {**POSITIVE, "description": "inlet depth h1 [m]"},
                 "velocity": {**POSITIVE, "description": "imposed velocity U_c [m/s]"},
+                "regulation": {
+                    "enum": ["none", "net_discharge"],
+                    "description": "none (default): the buffer moves at U_c, rho U_c h1 enters "
+                                   "whatever flows back over x_in; net_discharge: the buffer's "
+                                   "velocity is raised by the mass owed, so that entered minus "
+                                   "backflow is rho U_c h1 per second (sph/buffer_laws.py)"},
+                "regulation_time": {**POSITIVE, "description": "lag of net_discharge [s] "
+                                                               "(default 1)"},
                 "material": {"type": "string"},
             }}},
         "outflow": {"type": "array", "items": {

@@ -1,5 +1,5 @@
-"""Control laws of the open boundaries: the outlet that holds its depth (paper Sect. 2, last
-paragraph; issue 23). Units: m, s.
+"""Control laws of the open boundaries: the outlet that holds its depth and the inlet that
+holds the net discharge (paper Sect. 2, last two paragraphs; issue 23). Units: m, s, kg/m.
 
 Outlet (``outflow[].velocity: hold_depth``). The paper imposes the hydrostatic pressure of
 the outlet depth h2 in the outflow buffer and zero-gradient velocity. A buffer that only
@@ -25,11 +25,23 @@ The default reset_time, 2 s, is a little longer than a gravity wave's run down T
 back (2 x 1.2 m / sqrt(g h2) = 3.2 s over both ways, 1.6 s one way): chosen, not tuned.
 The depth of the strip is the mean over its dx-wide bins of the top of the water column
 (``sph/free_surface.depth_profile``) above the outlet's bed.
+
+Inlet (``inflow[].regulation: net_discharge``). The paper regulates the entering particles
+'in time in order to guarantee the exact mass flow rate'. Water flowing back over x_in is
+removed (it leaves through the inlet), so a buffer that moves at U_c brings in less than
+rho U_c h1 net. The buffer's velocity is raised by the mass still owed,
+
+    U_b = U_c + D / (rho h1 T_reg),  D = rho U_c h1 t - (entered - backflow)   [kg/m],
+
+kept within [0.5, 1.5] U_c: a proportional law on the cumulative deficit, an integral law on
+the rate, so the net rate equals rho U_c h1 in the mean with a lag T_reg, and the deficit
+left is the backflow of the last T_reg. The depth h1 and the lattice stay as they are.
 """
 import math
 
 DEPTH_FILTER_TIME = 0.1          # [s] low-pass filter of the measured outlet depth
 MAX_OFFSET_IN_WAVE_SPEED = 0.5   # [-] |u_b - u_strip| <= 0.5 sqrt(g h2)
+INLET_RANGE = (0.5, 1.5)         # [-] U_b / U_c
 
 
 class DepthHold:
@@ -63,3 +75,10 @@ class DepthHold:
         self.offset = min(max(offset, -self.limit), self.limit)
         return self.offset
 
+
+def regulated_inflow_velocity(velocity: float, deficit: float, density: float, depth: float,
+                              regulation_time: float) -> float:
+    """U_b = U_c + D / (rho h1 T_reg) within INLET_RANGE U_c [m/s], for the mass still owed
+    D [kg/m] (module docstring)."""
+    regulated = velocity + deficit / (density * depth * regulation_time)
+    return min(max(regulated, INLET_RANGE[0] * velocity), INLET_RANGE[1] * velocity)

@@ -14,7 +14,9 @@ the 1 % target of issue 4 in a 30 s run); sheared, it moves by single particles 
 Backflow: a fluid particle that flows back upstream over x_in (near the surface in the first
 seconds of the T21 scene, where critical inflow meets slower tailwater) leaves the domain
 through the inlet: it is removed and counted (``n_backflow``, ``backflow_mass_kg_per_m``), and
-the buffer keeps its imposed state.
+the buffer keeps its imposed state. With ``regulation: net_discharge`` the buffer's velocity
+is raised by the mass that backflow has cost, so that entered minus backflow is rho U_c h1 per
+second (``sph/buffer_laws.py``); by default it stays U_c.
 
 Outflow: fluid particles that pass x_out enter a buffer at least 2h wide, where they move at
 the mean horizontal velocity of the fluid in the strip of the same width just upstream (zero
@@ -43,7 +45,7 @@ the run, to compare with the sequent depth of the Belanger equation.
 import numpy as np
 from numba import njit
 
-from .buffer_laws import DepthHold
+from .buffer_laws import DepthHold, regulated_inflow_velocity
 from .eos import density_from_pressure
 from .free_surface import depth_profile, first_deeper_than
 from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT, PHASE_WATER
@@ -72,11 +74,13 @@ def row_lag(row, rows, dx):
 
 
 @njit(cache=True)
-def move_inflow(n, kind, inflow_kind, x, x_old, fraction_dt, velocity):
-    """x = x_old + fraction_dt U_c for the inflow buffer particles. [m]"""
+def move_inflow(n, kind, inflow_kind, x, x_old, u, fraction_dt, velocity):
+    """x = x_old + fraction_dt U_b [m] and u = U_b [m/s] for the inflow buffer particles (U_b
+    the buffer's velocity: U_c, or the regulated one)."""
     for i in range(n):
         if kind[i] == inflow_kind:
             x[i] = x_old[i] + fraction_dt * velocity
+            u[i] = velocity
 
 
 @njit(cache=True)
@@ -178,6 +182,14 @@ class InflowBuffer:
         self.backflow_mass = 0.0
         self.created_mass = 0.0      # mass of the columns created after the start
         self.mass_flow_target = self.rho_ref * self.velocity * self.depth   # [kg/m/s]
+        self.regulated = spec.get("regulation", "none") == "net_discharge"
+        self.regulation_time = float(spec.get("regulation_time", 1.0))
+        self.buffer_velocity = self.velocity     # U_b [m/s]: U_c, or regulated
+        self.time = 0.0                          # [s] since the start, the regulation's clock
+
+    def deficit(self) -> float:
+        """Mass still owed [kg/m]: rho U_c h1 t - (entered - backflow)."""
+        return self.mass_flow_target * self.time - (self.entered_mass - self.backflow_mass)
 
     def _column(self, x: float) -> dict:
         row = np.arange(self.rows)
@@ -204,7 +216,8 @@ class InflowBuffer:
         s.live("eps")[inflow] = self.eps
 
     def advance(self, model, s, fraction_dt):
-        move_inflow(s.n, s.kind, KIND_INFLOW, s.x, s.x_old, fraction_dt, self.velocity)
+        move_inflow(s.n, s.kind, KIND_INFLOW, s.x, s.x_old, s.u, fraction_dt,
+                    self.buffer_velocity)
 
     def end_of_step(self, model, s):
         # water that flows back upstream over x_in leaves the domain through the inlet and
@@ -224,18 +237,24 @@ class InflowBuffer:
         while upstream - self.dx >= self.x_first - 1e-9 * self.dx:
             upstream -= self.dx
             column = self._column(upstream)
+            column["u"][:] = self.buffer_velocity
             start = s.n
             s.append(**column)
             s.arrays["k"][start:s.n] = self.k
             s.arrays["eps"][start:s.n] = self.eps
             s.arrays["x_old"][start:s.n] = column["x"]
             self.created_mass += float(column["mass"].sum())
+        self.time += model.last_dt
+        if self.regulated:
+            self.buffer_velocity = regulated_inflow_velocity(
+                self.velocity, self.deficit(), self.rho_ref, self.depth, self.regulation_time)
 
     def log_fields(self, model, s):
         return {"n_entered": self.entered, "entered_mass_kg_per_m": self.entered_mass,
                 "n_backflow": self.backflow, "backflow_mass_kg_per_m": self.backflow_mass,
                 "created_mass_kg_per_m": self.created_mass,
-                "inflow_target_kg_per_m_s": self.mass_flow_target}
+                "inflow_target_kg_per_m_s": self.mass_flow_target,
+                "inflow_velocity_m_s": self.buffer_velocity}
 
 
 class OutflowBuffer:
