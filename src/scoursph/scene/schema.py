@@ -183,6 +183,14 @@ SCENE_SCHEMA = {
                 "bed": {**NUMBER, "description": "bed elevation under the buffer [m]"},
                 "depth": {**POSITIVE, "description": "inlet depth h1 [m]"},
                 "velocity": {**POSITIVE, "description": "imposed velocity U_c [m/s]"},
+                "regulation": {
+                    "enum": ["none", "net_discharge"],
+                    "description": "none (default): the buffer moves at U_c, rho U_c h1 enters "
+                                   "whatever flows back over x_in; net_discharge: the buffer's "
+                                   "velocity is raised by the mass owed, so that entered minus "
+                                   "backflow is rho U_c h1 per second (sph/buffer_laws.py)"},
+                "regulation_time": {**POSITIVE, "description": "lag of net_discharge [s] "
+                                                               "(default 1)"},
                 "material": {"type": "string"},
             }}},
         "outflow": {"type": "array", "items": {
@@ -192,6 +200,16 @@ SCENE_SCHEMA = {
                 "x": {**NUMBER, "description": "upstream end of the buffer [m]"},
                 "bed": {**NUMBER, "description": "bed elevation under the buffer [m]"},
                 "depth": {**POSITIVE, "description": "outlet depth h2 for the hydrostatic pressure [m]"},
+                "velocity": {
+                    "enum": ["zero_gradient", "hold_depth"],
+                    "description": "the buffer's velocity: zero_gradient (default), the mean u of "
+                                   "the strip upstream, so the outflow follows the arriving depth "
+                                   "and sets no level; hold_depth, that u plus a proportional-"
+                                   "integral offset on the strip's depth minus the outlet depth, "
+                                   "gain sqrt(g/h2), which holds the outlet depth "
+                                   "(sph/buffer_laws.py)"},
+                "reset_time": {**POSITIVE, "description": "integral time of hold_depth [s] "
+                                                          "(default 2)"},
                 "tailgate": {
                     "type": "object", "additionalProperties": False,
                     "required": ["toe_at", "toe_depth"],

@@ -14,14 +14,20 @@ the 1 % target of issue 4 in a 30 s run); sheared, it moves by single particles 
 Backflow: a fluid particle that flows back upstream over x_in (near the surface in the first
 seconds of the T21 scene, where critical inflow meets slower tailwater) leaves the domain
 through the inlet: it is removed and counted (``n_backflow``, ``backflow_mass_kg_per_m``), and
-the buffer keeps its imposed state.
+the buffer keeps its imposed state. With ``regulation: net_discharge`` the buffer's velocity
+is raised by the mass that backflow has cost, so that entered minus backflow is rho U_c h1 per
+second (``sph/buffer_laws.py``); by default it stays U_c.
 
 Outflow: fluid particles that pass x_out enter a buffer at least 2h wide, where they move at
 the mean horizontal velocity of the fluid in the strip of the same width just upstream (zero
 gradient; vertical velocity zero), keep their k and eps, and take the hydrostatic pressure of
 the outlet depth h2. (Freezing each particle's velocity at entry instead let the hydraulic
-jump's domain gain 8 kg/m/s of its 57 kg/m/s inflow, and the jump drifted into the inlet.) particles that leave the buffer are removed
-and counted (``n_removed``, ``removed_mass_kg_per_m`` in log.jsonl).
+jump's domain gain 8 kg/m/s of its 57 kg/m/s inflow, and the jump drifted into the inlet.)
+That copy sets no level: any depth passes any discharge. With ``velocity: hold_depth`` the
+buffer moves at the strip's velocity plus a proportional-integral offset on the strip's depth
+minus the outlet depth (``sph/buffer_laws.DepthHold``; logged as ``strip_depth_m`` and
+``outlet_velocity_offset_m_s``), which holds the outlet depth. Particles that leave the buffer
+are removed and counted (``n_removed``, ``removed_mass_kg_per_m`` in log.jsonl).
 
 Tailgate (optional ``tailgate`` block of an outflow): a hydraulic jump's toe is neutrally
 placed for a given tailwater, so a small loss of momentum upstream (bed friction, the
@@ -39,8 +45,9 @@ the run, to compare with the sequent depth of the Belanger equation.
 import numpy as np
 from numba import njit
 
-from ..post.depth import depth_profile, first_deeper_than
+from .buffer_laws import DepthHold, regulated_inflow_velocity
 from .eos import density_from_pressure
+from .free_surface import depth_profile, first_deeper_than
 from .state import KIND_FLUID, KIND_INFLOW, KIND_OUTFLOW, PHASE_SEDIMENT, PHASE_WATER
 from .turbulence import inflow_turbulence
 
@@ -67,11 +74,13 @@ def row_lag(row, rows, dx):
 
 
 @njit(cache=True)
-def move_inflow(n, kind, inflow_kind, x, x_old, fraction_dt, velocity):
-    """x = x_old + fraction_dt U_c for the inflow buffer particles. [m]"""
+def move_inflow(n, kind, inflow_kind, x, x_old, u, fraction_dt, velocity):
+    """x = x_old + fraction_dt U_b [m] and u = U_b [m/s] for the inflow buffer particles (U_b
+    the buffer's velocity: U_c, or the regulated one)."""
     for i in range(n):
         if kind[i] == inflow_kind:
             x[i] = x_old[i] + fraction_dt * velocity
+            u[i] = velocity
 
 
 @njit(cache=True)
@@ -113,11 +122,12 @@ def inflow_crossings(n, kind, fluid_kind, inflow_kind, x, z, mass, x_in, bed, dz
 
 @njit(cache=True)
 def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, phase, x_out,
-                      width, bed):
+                      width, bed, offset):
     """One pass of the outflow's end of step: fluid past x_out joins the buffer, buffer
     particles back upstream of x_out rejoin the fluid, and the buffer takes the mean u of the
     water above the outlet's bed in the strip of the buffer's width upstream of x_out (if
-    there is water there). Returns the number of buffer particles past the buffer's end."""
+    there is water there) plus ``offset`` [m/s] (the depth law; 0 for zero gradient), never
+    below 0. Returns the number of buffer particles past the buffer's end."""
     strip_sum = 0.0
     strip_count = 0
     for i in range(n):
@@ -132,7 +142,7 @@ def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, p
     for i in range(n):
         if kind[i] == outflow_kind:
             if strip_count > 0:
-                u[i] = mean
+                u[i] = max(mean + offset, 0.0)
             if x[i] < x_out:
                 kind[i] = fluid_kind
             elif x[i] >= x_out + width:
@@ -172,6 +182,14 @@ class InflowBuffer:
         self.backflow_mass = 0.0
         self.created_mass = 0.0      # mass of the columns created after the start
         self.mass_flow_target = self.rho_ref * self.velocity * self.depth   # [kg/m/s]
+        self.regulated = spec.get("regulation", "none") == "net_discharge"
+        self.regulation_time = float(spec.get("regulation_time", 1.0))
+        self.buffer_velocity = self.velocity     # U_b [m/s]: U_c, or regulated
+        self.time = 0.0                          # [s] since the start, the regulation's clock
+
+    def deficit(self) -> float:
+        """Mass still owed [kg/m]: rho U_c h1 t - (entered - backflow)."""
+        return self.mass_flow_target * self.time - (self.entered_mass - self.backflow_mass)
 
     def _column(self, x: float) -> dict:
         row = np.arange(self.rows)
@@ -198,7 +216,8 @@ class InflowBuffer:
         s.live("eps")[inflow] = self.eps
 
     def advance(self, model, s, fraction_dt):
-        move_inflow(s.n, s.kind, KIND_INFLOW, s.x, s.x_old, fraction_dt, self.velocity)
+        move_inflow(s.n, s.kind, KIND_INFLOW, s.x, s.x_old, s.u, fraction_dt,
+                    self.buffer_velocity)
 
     def end_of_step(self, model, s):
         # water that flows back upstream over x_in leaves the domain through the inlet and
@@ -218,18 +237,24 @@ class InflowBuffer:
         while upstream - self.dx >= self.x_first - 1e-9 * self.dx:
             upstream -= self.dx
             column = self._column(upstream)
+            column["u"][:] = self.buffer_velocity
             start = s.n
             s.append(**column)
             s.arrays["k"][start:s.n] = self.k
             s.arrays["eps"][start:s.n] = self.eps
             s.arrays["x_old"][start:s.n] = column["x"]
             self.created_mass += float(column["mass"].sum())
+        self.time += model.last_dt
+        if self.regulated:
+            self.buffer_velocity = regulated_inflow_velocity(
+                self.velocity, self.deficit(), self.rho_ref, self.depth, self.regulation_time)
 
     def log_fields(self, model, s):
         return {"n_entered": self.entered, "entered_mass_kg_per_m": self.entered_mass,
                 "n_backflow": self.backflow, "backflow_mass_kg_per_m": self.backflow_mass,
                 "created_mass_kg_per_m": self.created_mass,
-                "inflow_target_kg_per_m_s": self.mass_flow_target}
+                "inflow_target_kg_per_m_s": self.mass_flow_target,
+                "inflow_velocity_m_s": self.buffer_velocity}
 
 
 class OutflowBuffer:
@@ -243,8 +268,11 @@ class OutflowBuffer:
         self.removed = 0
         self.removed_mass = 0.0
         self.removed_sediment_mass = 0.0     # of removed_mass [kg/m]
+        self.dx = scene.dx
         gate = spec.get("tailgate")
         self.tailgate = Tailgate(gate, self.depth, self.bed, scene.dx, self.x_out) if gate else None
+        self.hold = (DepthHold(self.depth, self.gravity, spec.get("reset_time", 2.0))
+                     if spec.get("velocity", "zero_gradient") == "hold_depth" else None)
 
     @property
     def outlet_depth(self) -> float:
@@ -255,15 +283,31 @@ class OutflowBuffer:
         move_outflow(s.n, s.kind, KIND_OUTFLOW, s.x, s.x_old, s.u, s.w, s.z, s.rho, s.rho_ref,
                      fraction_dt, self.bed + self.outlet_depth, self.gravity, self.sound_speed)
 
+    def strip_depth(self, s) -> float:
+        """Mean over the dx-wide bins of the strip upstream of x_out of the water depth above
+        the outlet's bed [m] (NaN if the strip holds no water)."""
+        x, z = s.live("x"), s.live("z")
+        strip = ((s.live("kind") == KIND_FLUID) & (s.live("phase") == PHASE_WATER)
+                 & (x >= self.x_out - self.width) & (x < self.x_out) & (z > self.bed))
+        if not strip.any():
+            return float("nan")
+        bins = self.x_out - self.width + self.dx * np.arange(round(self.width / self.dx) + 1)
+        _, depth, _ = depth_profile(x[strip], z[strip], np.zeros(int(strip.sum())), bins,
+                                    self.bed, self.dx)
+        return float(np.nanmean(depth))
+
     def end_of_step(self, model, s):
         if self.tailgate:
             self.tailgate.update(s, model.last_dt)
+        offset = 0.0
+        if self.hold:
+            offset = self.hold.update(self.strip_depth(s), self.outlet_depth, model.last_dt)
         # zero gradient: the buffer moves at the mean velocity of the water in the strip of
         # the same width just upstream, so the outflow follows the interior flow rate. Water
         # only, above the outlet's bed: a sand bed at rest in the strip (T21's end sill) held
         # the buffer still, nothing left the domain and the tailwater rose to 0.12 m
         if outflow_crossings(s.n, s.kind, KIND_FLUID, KIND_OUTFLOW, PHASE_WATER, s.x, s.z,
-                             s.u, s.phase, self.x_out, self.width, self.bed):
+                             s.u, s.phase, self.x_out, self.width, self.bed, offset):
             leaving = (s.live("kind") == KIND_OUTFLOW) & (s.live("x") >= self.x_out + self.width)
             self.removed += int(leaving.sum())
             self.removed_mass += float(s.live("mass")[leaving].sum())
@@ -276,6 +320,9 @@ class OutflowBuffer:
                   "removed_sediment_mass_kg_per_m": self.removed_sediment_mass}
         if self.tailgate:
             fields.update(outlet_depth_m=self.tailgate.depth, toe_m=self.tailgate.toe)
+        if self.hold:
+            fields.update(strip_depth_m=self.hold.depth,
+                          outlet_velocity_offset_m_s=self.hold.offset)
         return fields
 
 
