@@ -11,7 +11,9 @@ description: >
   h2 = 0.056 m above the original bed (paper Sect. 3.1). Values the paper does not give are
   marked "chosen" with their reason. No constant is tuned towards the measured scour.
 domain: {x_min: -0.15, x_max: 1.35, z_min: -0.26, z_max: 0.34}   # 1.2 m x 0.6 m plus buffers and walls
-gravity: [0.0, -9.81]
+# the flume's initial bed slope S0 = 0.0086 (paper Sect. 3.1) as a tilted gravity, g (sin theta,
+# -cos theta) with tan theta = S0 (config/scenes/t21_rigid_flat_bed.yaml says why)
+gravity: [0.08436, -9.80964]
 resolution: {dx: 0.01, h_over_dx: 1.5}     # the paper: dx = 2 mm, h/dx = 1.5 (config/paper.yaml)
 # chosen: the fastest water is the jet falling from the crest into the hole,
 # sqrt(U_c^2 + 2 g (z_s + h2)) = 1.8 m/s; 2 m/s at Mach 0.1 gives c = 20 m/s, so that the
@@ -38,11 +40,13 @@ walls:
   # end sill crest, 0.15 m long, carries the outflow buffer
   - {polyline: [[-0.15, 0.0], [0.0, 0.0], [0.0, -0.2], [1.2, -0.2], [1.2, 0.0], [1.35, 0.0]]}
 inflow:
-  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686}
+  # the paper: entering particles regulated to the exact mass flow rate (net of backflow)
+  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686, regulation: net_discharge}
 outflow:
   # chosen: the outflow buffer over the end sill; sediment carried over it leaves and is
   # counted (removed_sediment_mass_kg_per_m in log.jsonl)
-  - {x: 1.2, bed: 0.0, depth: 0.056}
+  # velocity hold_depth: the buffer's speed holds the depth h2 upstream of it (a tailgate)
+  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
 turbulence:
   model: k_epsilon
   velocity_scale: 0.686          # U_c
