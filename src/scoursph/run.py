@@ -225,6 +225,8 @@ def run_scene(scene: Scene, out_dir, progress: bool = True, checkpoint_dir=None,
     checkpoint_every = output.get("checkpoint_every_s", DEFAULT_CHECKPOINT_EVERY_S)
     attrs = provenance(scene)
     schedule = snapshot_schedule(output)
+    extra_fields = tuple(output.get("fields", ()))
+    fields = SNAPSHOT_FIELDS + extra_fields
     found = newest_checkpoint(checkpoint_dir) if resume else None
     if found:
         saved = read_checkpoint(found, scene.config)
@@ -232,7 +234,7 @@ def run_scene(scene: Scene, out_dir, progress: bool = True, checkpoint_dir=None,
         t, step, next_snapshot = saved["t"], saved["step"], saved["next_snapshot"]
         wall_before = saved["wall_time_s"]
         snapshots = SnapshotWriter(out_dir, attrs, turbulence=bool(scene.config.get("turbulence")),
-                                   resume_at=t)
+                                   resume_at=t, extra=extra_fields)
         log = RunLog(out_dir, resume_after_step=step)
         log.write({"step": step, "t": t, "event": "resumed", "checkpoint": found.name})
     else:
@@ -241,10 +243,11 @@ def run_scene(scene: Scene, out_dir, progress: bool = True, checkpoint_dir=None,
         state, model = prepare(scene)
         recorder = Recorder(scene)
         t, step, next_snapshot, wall_before = 0.0, 0, 0, 0.0
-        snapshots = SnapshotWriter(out_dir, attrs, turbulence=bool(scene.config.get("turbulence")))
+        snapshots = SnapshotWriter(out_dir, attrs, turbulence=bool(scene.config.get("turbulence")),
+                                   extra=extra_fields)
         log = RunLog(out_dir)
         model.evaluate(state)  # pressures and wall states of the initial condition
-        snapshots.write(0.0, 0, {k: state.live(k) for k in SNAPSHOT_FIELDS})
+        snapshots.write(0.0, 0, {k: state.live(k) for k in fields})
         recorder.record(0.0, state)
     records_partial = out_dir / "records.h5.partial"
 
@@ -273,7 +276,7 @@ def run_scene(scene: Scene, out_dir, progress: bool = True, checkpoint_dir=None,
                                **model.log_fields(state)})
                 if next_snapshot < schedule.size and t >= schedule[next_snapshot] - 1e-12:
                     model.check_health(state)
-                    snapshots.write(t, step, {k: state.live(k) for k in SNAPSHOT_FIELDS})
+                    snapshots.write(t, step, {k: state.live(k) for k in fields})
                     while next_snapshot < schedule.size and t >= schedule[next_snapshot] - 1e-12:
                         next_snapshot += 1
                 recorder.record(t, state)

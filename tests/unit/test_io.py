@@ -42,6 +42,19 @@ def test_run_directory_round_trip(tmp_path):
     assert "Polyvertex" in (tmp_path / "particles.xdmf").read_text()
 
 
+def test_output_fields_add_state_arrays_to_the_snapshots(tmp_path):
+    """output.fields: nu and du/dz are written with their units; in a tank at rest nu is the
+    water's molecular viscosity, 1e-6 m^2/s, to round-off."""
+    scene = load_scene(SCENES / "hydrostatic.yaml",
+                       ["output.end_time=0.01", "output.interval=0.01", "output.fields=[nu, dudz]"])
+    assert run_scene(scene, tmp_path, progress=False).status == "complete"
+    ds = read_snapshot(tmp_path, -1)
+    assert ds.nu.attrs["units"] == "m^2/s" and ds.dudz.attrs["units"] == "1/s"
+    fluid = ds.kind.values == 0
+    assert np.allclose(ds.nu.values[fluid], 1.0e-6, rtol=1e-12)
+    assert "strain_rate" not in ds
+
+
 def test_unstable_run_keeps_only_a_partial_file(tmp_path):
     # a sound speed far too low for the column: density deviates beyond the 50 % guard
     scene = load_scene(SCENES / "hydrostatic.yaml",

@@ -5,7 +5,8 @@ Layout of ``particles.h5`` (documented in docs/output-format.md):
                       source_sha256, solver_options (JSON), wall_time_s, status
     /snapshots/NNNNNN attrs: time [s], step; datasets position (n, 2) [m], velocity (n, 2)
                       [m/s], rho [kg/m^3], p [Pa], mass [kg], phase, kind, pid, and with a
-                      turbulence model k [m^2/s^2], eps [m^2/s^3]
+                      turbulence model k [m^2/s^2], eps [m^2/s^3]; and the state arrays
+                      the scene names in output.fields (EXTRA_UNITS, e.g. nu, strain_rate)
 The file is written as ``particles.h5.partial`` and renamed when the run completes, so a
 killed, interrupted or failed run never leaves a file that looks finished (its status
 attribute says ``interrupted`` or ``unstable``).
@@ -20,18 +21,24 @@ import xarray as xr
 FLOAT_UNITS = {"rho": "kg/m^3", "p": "Pa", "mass": "kg"}
 TURBULENCE_UNITS = {"k": "m^2/s^2", "eps": "m^2/s^3"}
 CODES = ("phase", "kind", "pid")
+# state arrays a scene may add to its snapshots (output.fields), with their units
+EXTRA_UNITS = {"nu": "m^2/s", "strain_rate": "1/s", "conc": "-", "frozen": "-",
+               "dudx": "1/s", "dudz": "1/s", "dwdx": "1/s", "dwdz": "1/s", "wall_y": "m",
+               "ax": "m/s^2", "az": "m/s^2"}
 
 
 class SnapshotWriter:
     """Append snapshots during a run; ``finish`` writes the XDMF index and renames."""
 
     def __init__(self, run_dir: Path, attrs: dict, turbulence: bool = False,
-                 resume_at: float | None = None):
+                 resume_at: float | None = None, extra=()):
         """A new ``particles.h5.partial``; or, with ``resume_at`` [s], the existing one with
-        the snapshots after that time dropped (a run resumed from its checkpoint there)."""
+        the snapshots after that time dropped (a run resumed from its checkpoint there).
+        ``extra``: names of EXTRA_UNITS written in every snapshot besides the standard ones."""
         self.final_path = Path(run_dir) / "particles.h5"
         self.partial_path = Path(run_dir) / "particles.h5.partial"
         self.turbulence = turbulence
+        self.extra = tuple(extra)
         self.index = []  # (name, time, count)
         if resume_at is not None and self.partial_path.exists():
             self.file = h5py.File(self.partial_path, "a")
@@ -67,6 +74,8 @@ class SnapshotWriter:
         if self.turbulence:
             for key, units in TURBULENCE_UNITS.items():
                 g.create_dataset(key, data=columns[key]).attrs["units"] = units
+        for key in self.extra:
+            g.create_dataset(key, data=columns[key]).attrs["units"] = EXTRA_UNITS[key]
         self.index.append((name, time, len(columns["x"])))
         self.file.flush()
 
@@ -129,7 +138,8 @@ def run_attributes(run) -> dict:
 def read_snapshot(run, index: int = -1) -> xr.Dataset:
     """One snapshot as an xarray Dataset with dimension ``particle``.
 
-    Variables x, z [m], u, w [m/s], rho, p, mass, phase, kind, pid; attrs time [s], step,
+    Variables x, z [m], u, w [m/s], rho, p, mass, phase, kind, pid (k, eps and the
+    output.fields of the scene where written); attrs time [s], step,
     scene name, h [m], dx [m], source run.
     """
     path = _particles_path(run)
@@ -140,11 +150,12 @@ def read_snapshot(run, index: int = -1) -> xr.Dataset:
         velocity = g["velocity"][...]
         data = {"x": position[:, 0], "z": position[:, 1],
                 "u": velocity[:, 0], "w": velocity[:, 1]}
-        data.update({key: g[key][...] for key in (*FLOAT_UNITS, *CODES, *TURBULENCE_UNITS)
-                     if key in g})
+        data.update({key: g[key][...] for key in (*FLOAT_UNITS, *CODES, *TURBULENCE_UNITS,
+                                                   *EXTRA_UNITS) if key in g})
         config = json.loads(f.attrs["config"])
         time, step = float(g.attrs["time"]), int(g.attrs["step"])
-    units = {"x": "m", "z": "m", "u": "m/s", "w": "m/s", **FLOAT_UNITS, **TURBULENCE_UNITS}
+    units = {"x": "m", "z": "m", "u": "m/s", "w": "m/s", **FLOAT_UNITS, **TURBULENCE_UNITS,
+             **EXTRA_UNITS}
     ds = xr.Dataset({k: ("particle", v, {"units": units[k]} if k in units else {})
                      for k, v in data.items()})
     dx = float(config["resolution"]["dx"])

@@ -234,7 +234,11 @@ SCENE_SCHEMA = {
                 "end_time": {**POSITIVE, "description": "simulated time [s]"},
                 "interval": {**POSITIVE, "description": "snapshot interval [s]"},
                 "log_every": {"type": "integer", "minimum": 1},
-                "fields": {"type": "array", "items": {"type": "string"}},
+                "fields": {"type": "array", "uniqueItems": True,
+                           "items": {"enum": ["nu", "strain_rate", "conc", "frozen", "dudx",
+                                              "dudz", "dwdx", "dwdz", "wall_y", "ax", "az"]},
+                           "description": "state arrays written in every snapshot besides "
+                                          "the standard ones (io/snapshots.py, EXTRA_UNITS)"},
                 "snapshot_windows": {
                     "type": "array", "description": "extra snapshots, denser than interval",
                     "items": {"type": "object", "additionalProperties": False,
