@@ -1,0 +1,161 @@
+"""The flow's stress on the bed: uniform open-channel flow, periodic in x (mobile-bed issue,
+section 2).
+
+    python benchmarks/channel_flow.py [--dx 0.0125] [--end-time 60] [--window 40]
+                                      [--cases rigid sand_immobile]
+
+Two cases at the Shields number theta = 0.1 of the paper's sand (h = 0.1 m, S = 2.97e-3,
+rho g h S = 2.91 Pa):
+- rigid: config/scenes/channel_rigid.yaml, a no-slip wall with the k-epsilon equilibrium wall
+  function of sph/turbulence.py (which has no roughness length);
+- sand_immobile: config/scenes/channel_sand_bed.yaml, the paper's sand held immobile by a
+  cohesion of 1e5 Pa (every bed particle unyielded, so the freezing rule holds all that its
+  static test admits), all other constants the paper's.
+Each runs once (one thread, run directories under results/verification/channel_flow/) and is
+measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
+the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
+on the bed (rho sqrt(c_mu) k and rho nu du/dz at the first water row; in the top sand row
+rho_g nu ||s||, the stress Eq. 4 compares with the yield stress) and the mean velocity of every
+water row against the rough-wall log law u/u* = (1/0.41) ln(30 z / k_s), k_s = 2.5 d50 =
+4.5 mm, with the roughness that fits the rows, k_s,fit = 30 z exp(-kappa u/u*) (geometric
+mean over rows 2 to 7). Writes results/verification/channel_flow.csv and .png.
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from scoursph.io import read_snapshot, snapshot_count, snapshot_times
+from scoursph.post import channel
+
+REPO = Path(__file__).resolve().parents[1]
+OUT = REPO / "results/verification"
+G, RHO_W, RHO_S, RHO_BED, D50, POROSITY = 9.81, 1000.0, 2650.0, 1990.0, 0.0018, 0.4
+K_S = 2.5 * D50
+DEPTH, LENGTH, C_MU = 0.1, 0.4, 0.09
+SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml"}
+CASE_SETTINGS = {"rigid": [], "sand_immobile": ["materials.sand.cohesion=100000.0"]}
+
+
+def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> list:
+    """--set values of a channel at Shields number theta: the slope by gravity, the start
+    velocity at the depth-mean of the rough log law, the sound speed and initial k."""
+    slope = channel.slope_for_shields(theta, DEPTH, D50, RHO_S, RHO_W)
+    angle = math.atan(slope)
+    u_star = channel.shear_velocity(G, DEPTH, slope)
+    mean = channel.depth_mean_log_law(DEPTH, u_star, K_S)
+    return [f"gravity=[{G * math.sin(angle):.8g},{-G * math.cos(angle):.8g}]",
+            f"resolution.dx={dx}", f"output.end_time={end_time}", f"output.interval={interval}",
+            f"fluid.{{water}}.velocity=[{mean:.6g},0.0]",
+            f"sound_speed.velocity_scale={1.4 * mean:.4g}",
+            f"turbulence.velocity_scale={mean:.6g}",
+            f"turbulence.initial_intensity={u_star / mean:.4g}"]
+
+
+def run_case(scene_file: str, run: Path, settings: list, water_block: int) -> str:
+    """One run of a channel scene with --set values (``{water}`` in a key is the index of the
+    water block); returns the CLI's last line."""
+    settings = [s.replace("{water}", str(water_block)) for s in settings]
+    command = [sys.executable, "-m", "scoursph.cli", "run", str(REPO / "config/scenes" / scene_file),
+               "--out", str(run), "--threads", "1", "--quiet"]
+    command += [a for s in settings for a in ("--set", s)]
+    done = subprocess.run(command, capture_output=True, text=True,
+                          env={**os.environ, "NUMBA_NUM_THREADS": "1"})
+    last = (done.stdout.strip().splitlines() or [done.stderr[-400:]])[-1]
+    print(f"{run.name}: exit {done.returncode}: {last}", flush=True)
+    return last
+
+
+def window_snapshots(run: Path, window: float) -> list:
+    times = snapshot_times(run)
+    return [read_snapshot(run, k) for k in range(snapshot_count(run))
+            if times[k] >= times[-1] - window - 1e-9]
+
+
+def measure(run: Path, slope: float, dx: float, window: float, sand: bool) -> dict:
+    """The section-2 measurements of one run over its last ``window`` seconds."""
+    snaps = window_snapshots(run, window)
+    depth = float(np.mean([channel.water_depth(s, LENGTH) for s in snaps]))
+    u_star = channel.shear_velocity(G, depth, slope)
+    rows = int(round(depth / dx))
+    z, u = channel.layer_means(snaps, "u", 0.0, dx, rows)
+    error = u / channel.rough_log_law(z, u_star, K_S) - 1.0
+    upper = slice(1, rows - 1)          # rows 2 .. N-1: above the first row, below the surface
+    k_fit = float(np.exp(np.mean(np.log(30.0 * z[upper] * np.exp(-channel.KARMAN * u[upper]
+                                                                 / u_star)))))
+    first = (0.0, dx)
+    row = {"dx_m": dx, "depth_m": depth, "slope": slope, "u_star_m_s": u_star,
+           "window_s": f"{snaps[0].attrs['time']:.0f}-{snaps[-1].attrs['time']:.0f}",
+           "tau_momentum_Pa": channel.momentum_balance_stress(RHO_W, G, depth, slope),
+           "tau_wall_function_Pa": channel.band_mean(
+               snaps, lambda s: RHO_W * math.sqrt(C_MU) * s.k.values, channel.PHASE_WATER, *first),
+           "tau_viscous_first_row_Pa": channel.band_mean(
+               snaps, lambda s: RHO_W * s.nu.values * s.dudz.values, channel.PHASE_WATER, *first),
+           "u_first_row_over_u_star": u[0] / u_star,
+           "log_law_error_first_row": error[0],
+           "log_law_error_rows_2_to_N-1_mean_abs": float(np.mean(np.abs(error[upper]))),
+           "log_law_error_rows_2_to_N-1_max_abs": float(np.max(np.abs(error[upper]))),
+           "k_s_fit_m": k_fit,
+           "depth_mean_velocity_m_s": float(np.mean(u)),
+           "depth_mean_log_law_m_s": channel.depth_mean_log_law(depth, u_star, K_S)}
+    if sand:
+        for name, band in (("top_sand_row", (-dx, 0.0)), ("second_sand_row", (-2 * dx, -dx))):
+            row[f"tau_eq4_{name}_Pa"] = channel.band_mean(
+                snaps, lambda s: RHO_BED * s.nu.values * s.strain_rate.values,
+                channel.PHASE_SEDIMENT, *band)
+        row["frozen_fraction_top_sand_row"] = channel.band_mean(
+            snaps, lambda s: s.frozen.values, channel.PHASE_SEDIMENT, -dx, 0.0)
+        row["concentration_top_sand_row"] = channel.band_mean(
+            snaps, lambda s: s.conc.values, channel.PHASE_SEDIMENT, -dx, 0.0)
+    return row, z / depth, u / u_star
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dx", type=float, default=0.0125)
+    parser.add_argument("--end-time", type=float, default=60.0)
+    parser.add_argument("--window", type=float, default=20.0)
+    parser.add_argument("--theta", type=float, default=0.1)
+    parser.add_argument("--cases", nargs="+", default=list(SCENES), choices=list(SCENES))
+    parser.add_argument("--measure-only", action="store_true",
+                        help="measure existing run directories, run nothing")
+    args = parser.parse_args(argv)
+    slope = channel.slope_for_shields(args.theta, DEPTH, D50, RHO_S, RHO_W)
+    rows, profiles = [], {}
+    for case in args.cases:
+        run = OUT / "channel_flow" / f"{case}_dx{args.dx * 1000:g}mm_theta{args.theta:g}"
+        if not args.measure_only:
+            run_case(SCENES[case], run,
+                     flow_settings(args.theta, args.dx, args.end_time, 1.0) + CASE_SETTINGS[case],
+                     water_block=0 if case == "rigid" else 1)
+        row, zh, uu = measure(run, slope, args.dx, args.window, case != "rigid")
+        rows.append({"case": case, "theta": args.theta, **row})
+        profiles[case] = (zh, uu)
+    table = pd.DataFrame(rows)
+    OUT.mkdir(parents=True, exist_ok=True)
+    table.to_csv(OUT / "channel_flow.csv", index=False)
+    print(table.T.to_string())
+    fig, ax = plt.subplots(figsize=(5, 4))
+    zz = np.linspace(0.02, 1.0, 100)
+    ax.plot(channel.rough_log_law(zz * DEPTH, 1.0, K_S), zz, "k-",
+            label="rough log law, $k_s$ = 4.5 mm")
+    for case, (zh, uu) in profiles.items():
+        ax.plot(uu, zh, "o", label=f"SPH, {case}, dx = {args.dx * 1000:g} mm")
+    ax.set_xlabel("u / u*")
+    ax.set_ylabel("z / h")
+    ax.set_title(f"uniform channel, theta = {args.theta:g}, h = 0.1 m")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(OUT / "channel_flow.png", dpi=150)
+
+
+if __name__ == "__main__":
+    main()
