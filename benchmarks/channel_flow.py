@@ -1,8 +1,8 @@
 """The flow's stress on the bed: uniform open-channel flow, periodic in x (mobile-bed issue,
 section 2).
 
-    python benchmarks/channel_flow.py [--dx 0.0125] [--end-time 60] [--window 40]
-                                      [--cases rigid sand_immobile]
+    python benchmarks/channel_flow.py [--dx 0.0125] [--end-time 60] [--window 20] [--theta 0.1]
+                                      [--cases rigid sand_immobile] [--measure-only]
 
 Two cases at the Shields number theta = 0.1 of the paper's sand (h = 0.1 m, S = 2.97e-3,
 rho g h S = 2.91 Pa):
@@ -77,7 +77,7 @@ def run_case(scene_file: str, run: Path, settings: list, water_block: int) -> st
 def window_snapshots(run: Path, window: float) -> list:
     times = snapshot_times(run)
     return [read_snapshot(run, k) for k in range(snapshot_count(run))
-            if times[k] >= times[-1] - window - 1e-9]
+            if times[k] >= times[-1] - window - 1e-3]
 
 
 def measure(run: Path, slope: float, dx: float, window: float, sand: bool) -> dict:

@@ -1,0 +1,160 @@
+"""Threshold of motion and bed load of the paper's sand in a uniform periodic channel
+(mobile-bed issue, section 3).
+
+    python benchmarks/bed_load.py [--dx 0.0125] [--theta 0.02 0.05 0.1 0.2 0.4]
+        [--variant paper] [--end-time 40] [--window 15] [--measure-only]
+
+config/scenes/channel_sand_bed.yaml (water 0.1 m deep over 0.05 m of the paper's sand:
+d50 = 1.8 mm, grains 2650 kg/m^3, porosity 0.4, chi = 10 Pa, phi = 41 deg, eta_max = 0.01
+m^2/s, c_f = 0.01, c1-c3 = 0.3/0.6/0.99; no density diffusion across the interface), the
+slope set for each Shields number theta = rho_w g h S / ((rho_s - rho_w) g d50). Variants
+(``VARIANTS``) change only the choices the paper leaves open: the freezing rule and the
+pressure of Eq. 4. One run per (variant, theta), one thread, run directories under
+results/verification/bed_load/. Measured with ``scoursph.post.channel`` over the last
+``--window`` seconds: the grain volume flux per unit width q_s [m^2/s] from the particles'
+displacements between consecutive snapshots (``sediment_flux``; (1 - n) times the bulk
+volume), also from the snapshots' velocities as a check; q_* = q_s / sqrt((s - 1) g d50^3)
+against Wong & Parker (2006) 3.97 (theta - 0.0495)^1.5 and Meyer-Peter & Mueller (1948)
+8 (theta - 0.047)^1.5; the mean velocity of the top and of the bottom sand row; and in the
+top sand row (the band -dx <= z < 0 of the initial bed) the stress rho_g nu ||s|| that Eq. 4
+compares with the yield stress, ||s|| itself, the frozen fraction and an estimate of Eq. 4's
+yield stress (the SPH pressure less a hydrostatic pore pressure under the uniform depth; in
+the CSV only, as it scatters with the pressure noise).
+Writes results/verification/bed_load.csv, bed_load.md (the table for docs) and bed_load.png.
+"""
+import argparse
+import math
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import matplotlib.ticker
+import numpy as np
+import pandas as pd
+
+from channel_flow import (D50, DEPTH, G, LENGTH, OUT, POROSITY, RHO_BED, RHO_S, RHO_W,
+                          flow_settings, run_case, window_snapshots)
+from scoursph.post import channel
+
+VARIANTS = {
+    "paper": [],                                             # scene: freezing above c2
+    "no_freezing": ["materials.sand.freeze_unyielded=false"],
+    "freeze_above_c3": ["materials.sand.freeze_above=c3"],
+    "bed_depth_pressure": ["materials.sand.yield_pressure=bed_depth"],
+}
+
+
+def measure(run, theta: float, dx: float, window: float) -> dict:
+    snaps = window_snapshots(run, window)
+    fluxes = [channel.sediment_flux(a, b, LENGTH, POROSITY) for a, b in zip(snaps[:-1], snaps[1:])]
+    q_s = float(np.mean(fluxes))
+    q_velocity = float(np.mean([channel.band_mean([s], lambda t: t.u.values,
+                                                  channel.PHASE_SEDIMENT, -1.0, 1.0)
+                                * (1.0 - POROSITY) * _sediment_volume(s) / LENGTH
+                                for s in snaps]))
+    q_star = float(channel.einstein_number(q_s, G, D50, RHO_S, RHO_W))
+    wong_parker = float(channel.wong_parker(theta))
+    top = (-dx, 0.0)
+    return {"theta": theta, "dx_m": dx,
+            "window_s": f"{snaps[0].attrs['time']:.0f}-{snaps[-1].attrs['time']:.0f}",
+            "q_s_m2_s": q_s, "q_s_from_velocity_m2_s": q_velocity, "q_star": q_star,
+            "q_star_wong_parker": wong_parker,
+            "q_star_mpm": float(channel.meyer_peter_mueller(theta)),
+            "ratio_to_wong_parker": q_star / wong_parker if wong_parker > 0 else math.nan,
+            "tau_momentum_Pa": channel.momentum_balance_stress(
+                RHO_W, G, DEPTH, channel.slope_for_shields(theta, DEPTH, D50, RHO_S, RHO_W)),
+            "tau_eq4_top_sand_row_Pa": channel.band_mean(
+                snaps, lambda s: RHO_BED * s.nu.values * s.strain_rate.values,
+                channel.PHASE_SEDIMENT, *top),
+            "strain_rate_top_sand_row_1_s": channel.band_mean(
+                snaps, lambda s: s.strain_rate.values, channel.PHASE_SEDIMENT, *top),
+            "yield_stress_top_sand_row_Pa": channel.band_mean(
+                snaps, lambda s: _yield_stress(s), channel.PHASE_SEDIMENT, *top),
+            "frozen_fraction_top_sand_row": channel.band_mean(
+                snaps, lambda s: s.frozen.values, channel.PHASE_SEDIMENT, *top),
+            "frozen_fraction_bed": channel.band_mean(
+                snaps, lambda s: s.frozen.values, channel.PHASE_SEDIMENT, -1.0, 1.0),
+            "sand_u_top_row_m_s": channel.band_mean(
+                snaps, lambda s: s.u.values, channel.PHASE_SEDIMENT, *top),
+            "sand_u_bottom_row_m_s": channel.band_mean(
+                snaps, lambda s: s.u.values, channel.PHASE_SEDIMENT, -4 * dx, -3 * dx),
+            "sand_above_bed_fraction": _fraction_above(snaps[-1], 0.0),
+            "depth_mean_velocity_m_s": float(np.mean([channel.band_mean(
+                [s], lambda t: t.u.values, channel.PHASE_WATER, 0.0, 1.0) for s in snaps]))}
+
+
+def _yield_stress(snapshot):
+    """Eq. 4's yield stress chi cos phi + max(p', 0) sin phi with the paper's chi = 10 Pa and
+    phi = 41 deg, p' = p - rho_w g (eta - z) the effective pressure under a hydrostatic pore
+    pressure below the water surface eta = 0.1 m (the uniform depth). [Pa]"""
+    phi = math.radians(41.0)
+    effective = snapshot.p.values - RHO_W * G * (DEPTH - snapshot.z.values)
+    return 10.0 * math.cos(phi) + np.maximum(effective, 0.0) * math.sin(phi)
+
+
+def _sediment_volume(snapshot) -> float:
+    keep = (snapshot.phase.values == channel.PHASE_SEDIMENT) & (snapshot.kind.values == 0)
+    return float(np.sum(snapshot.mass.values[keep] / snapshot.rho.values[keep]))
+
+
+def _fraction_above(snapshot, level: float) -> float:
+    """Share of the sediment volume above ``level`` (the initial bed surface)."""
+    keep = (snapshot.phase.values == channel.PHASE_SEDIMENT) & (snapshot.kind.values == 0)
+    volume = snapshot.mass.values[keep] / snapshot.rho.values[keep]
+    return float(np.sum(volume[snapshot.z.values[keep] > level]) / np.sum(volume))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dx", type=float, default=0.0125)
+    parser.add_argument("--theta", type=float, nargs="+", default=[0.02, 0.05, 0.1, 0.2, 0.4])
+    parser.add_argument("--variant", nargs="+", default=["paper"], choices=list(VARIANTS))
+    parser.add_argument("--end-time", type=float, default=40.0)
+    parser.add_argument("--window", type=float, default=15.0)
+    parser.add_argument("--interval", type=float, default=0.1,
+                        help="snapshot interval [s]: sand must move < L/2 = 0.2 m in it")
+    parser.add_argument("--measure-only", action="store_true")
+    args = parser.parse_args(argv)
+    rows = []
+    for variant in args.variant:
+        for theta in args.theta:
+            run = OUT / "bed_load" / f"{variant}_dx{args.dx * 1000:g}mm_theta{theta:g}"
+            if not args.measure_only:
+                run_case("channel_sand_bed.yaml", run,
+                         flow_settings(theta, args.dx, args.end_time, args.interval)
+                         + ["output.log_every=2000"] + VARIANTS[variant], water_block=1)
+            try:
+                rows.append({"variant": variant, **measure(run, theta, args.dx, args.window)})
+            except (OSError, IndexError) as error:
+                print(f"{run.name}: not measured ({error})")
+    table = pd.DataFrame(rows)
+    OUT.mkdir(parents=True, exist_ok=True)
+    table.to_csv(OUT / "bed_load.csv", index=False)
+    columns = ["variant", "theta", "dx_m", "tau_momentum_Pa", "q_s_m2_s", "q_star",
+               "q_star_wong_parker", "q_star_mpm", "tau_eq4_top_sand_row_Pa",
+               "strain_rate_top_sand_row_1_s",
+               "frozen_fraction_top_sand_row", "sand_u_top_row_m_s", "sand_u_bottom_row_m_s"]
+    (OUT / "bed_load.md").write_text(table[columns].to_markdown(index=False, floatfmt=".3g") + "\n")
+    print(table.T.to_string())
+    fig, ax = plt.subplots(figsize=(5, 4))
+    th = np.logspace(np.log10(0.015), np.log10(0.5), 200)
+    ax.plot(th, channel.wong_parker(th), "k-", label="Wong & Parker (2006)")
+    ax.plot(th, channel.meyer_peter_mueller(th), "k--", label="Meyer-Peter & Mueller (1948)")
+    for (variant, dx), part in table.groupby(["variant", "dx_m"]):
+        ax.plot(part.theta, np.maximum(np.abs(part.q_star), 1e-6), "o-",
+                label=f"SPH {variant}, dx = {dx * 1000:g} mm")
+    ax.set_xscale("log")
+    ax.set_xticks([0.02, 0.05, 0.1, 0.2, 0.4], ["0.02", "0.05", "0.1", "0.2", "0.4"])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_yscale("log")
+    ax.set_ylim(1e-6, 10)
+    ax.set_xlabel("Shields number theta")
+    ax.set_ylabel("q* = q_s / sqrt((s-1) g d50^3)")
+    ax.set_title("bed load of the paper's sand; |q*| < 1e-6 drawn at 1e-6", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(OUT / "bed_load.png", dpi=150)
+
+
+if __name__ == "__main__":
+    main()
