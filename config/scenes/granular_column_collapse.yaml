@@ -14,7 +14,11 @@ gravity: [0.0, -9.81]
 resolution: {dx: 0.005, h_over_dx: 1.5}
 sound_speed: {velocity_scale: 1.4, mach: 0.1}    # sqrt(2 g H_i), free-fall speed
 materials:
-  sand: {phase: sediment, density: 1590.0}        # Eqs. 3-6 constants: paper defaults
+  # Eqs. 3-6 constants: paper defaults. yield_pressure: effective (here the SPH pressure: a
+  # dry scene has no pore pressure), not the bed-depth rule: the vertical depth below the
+  # column's top is no measure of the confinement at its free vertical face (with it the
+  # converged-cap collapse moved 0.02 L_i instead of 0.566, docs/granular.md)
+  sand: {phase: sediment, density: 1590.0, yield_pressure: effective}
 fluid:
   - {material: sand, rectangle: [0.0, 0.0, 0.1, 0.1]}
 walls:

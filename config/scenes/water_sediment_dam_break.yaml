@@ -13,7 +13,9 @@ resolution: {dx: 0.005, h_over_dx: 1.5}
 sound_speed: {velocity_scale: 1.7, mach: 0.1}    # sqrt(2 g 0.15), surge speed
 materials:
   water: {phase: water, density: 1000.0, viscosity: 1.0e-6}
-  sand: {phase: sediment, density: 1892.0, friction_angle: 30.0, pore_water_level: 0.04}
+  # the effective-pressure rule with a fixed pore-water level (the bed-depth rule ignores it)
+  sand: {phase: sediment, density: 1892.0, friction_angle: 30.0, yield_pressure: effective,
+         pore_water_level: 0.04}
 fluid:
   - {material: sand, rectangle: [0.0, 0.0, 0.6, 0.04]}
   - {material: water, rectangle: [0.0, 0.04, 0.1, 0.19]}
