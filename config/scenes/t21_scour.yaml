@@ -24,8 +24,8 @@ materials:
   # the paper's sand (Sect. 3.1): d50 = 1.8 mm, grains 2650 kg/m^3, chi = 10 Pa, phi = 41 deg,
   # eta_max = 0.01 m^2/s, c_f = 0.01, c1/c2/c3 = 0.3/0.6/0.99. Chosen: porosity n = 0.4 (a
   # loose uniform sand; not given), so the saturated bulk density is
-  # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the effective pressure,
-  # the pore water hydrostatic under the local free surface (sph/pore_pressure.py)
+  # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the submerged weight of the
+  # bed above the particle (yield_pressure: bed_depth, the default; docs/granular.md)
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99]}
 fluid:
