@@ -11,9 +11,7 @@ description: >
   h2 = 0.056 m above the original bed (paper Sect. 3.1). Values the paper does not give are
   marked "chosen" with their reason. No constant is tuned towards the measured scour.
 domain: {x_min: -0.15, x_max: 1.35, z_min: -0.26, z_max: 0.34}   # 1.2 m x 0.6 m plus buffers and walls
-# the flume's initial bed slope S0 = 0.0086 (paper Sect. 3.1) as a tilted gravity, g (sin theta,
-# -cos theta) with tan theta = S0 (config/scenes/t21_rigid_flat_bed.yaml says why)
-gravity: [0.08436, -9.80964]
+gravity: [0.0, -9.81]
 resolution: {dx: 0.01, h_over_dx: 1.5}     # the paper: dx = 2 mm, h/dx = 1.5 (config/paper.yaml)
 # chosen: the fastest water is the jet falling from the crest into the hole,
 # sqrt(U_c^2 + 2 g (z_s + h2)) = 1.8 m/s; 2 m/s at Mach 0.1 gives c = 20 m/s, so that the
@@ -24,10 +22,19 @@ materials:
   # the paper's sand (Sect. 3.1): d50 = 1.8 mm, grains 2650 kg/m^3, chi = 10 Pa, phi = 41 deg,
   # eta_max = 0.01 m^2/s, c_f = 0.01, c1/c2/c3 = 0.3/0.6/0.99. Chosen: porosity n = 0.4 (a
   # loose uniform sand; not given), so the saturated bulk density is
-  # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the submerged weight of the
-  # bed above the particle (yield_pressure: bed_depth, the default; docs/granular.md)
+  # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the effective pressure,
+  # the pore water hydrostatic below the water pressure on the bed (sph/pore_pressure.py)
+  # The scene keeps the earlier bed options (yield_pressure: effective here, and
+  # numerics.density_diffusion_interface: own_reference below), the flat gravity and the
+  # zero-gradient outlet: with the mobile-bed defaults, the bed slope and the depth-holding
+  # outlet, the 12.5 mm run drained the sand at the outlet and stopped unstable at t = 75 s
+  # (a particle with 93 neighbours, docs/t21_scour.md). That set is
+  #   --set materials.sand.yield_pressure=bed_depth
+  #   --set numerics.density_diffusion_interface=same_phase --set "gravity=[0.08436, -9.80964]"
+  #   --set inflow.0.regulation=net_discharge --set outflow.0.velocity=hold_depth
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
-         eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99]}
+         eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
+         yield_pressure: effective}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
@@ -40,20 +47,18 @@ walls:
   # end sill crest, 0.15 m long, carries the outflow buffer
   - {polyline: [[-0.15, 0.0], [0.0, 0.0], [0.0, -0.2], [1.2, -0.2], [1.2, 0.0], [1.35, 0.0]]}
 inflow:
-  # the paper: entering particles regulated to the exact mass flow rate (net of backflow)
-  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686, regulation: net_discharge}
+  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686}
 outflow:
   # chosen: the outflow buffer over the end sill; sediment carried over it leaves and is
   # counted (removed_sediment_mass_kg_per_m in log.jsonl)
-  # velocity hold_depth: the buffer's speed holds the depth h2 upstream of it (a tailgate)
-  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
+  - {x: 1.2, bed: 0.0, depth: 0.056}
 turbulence:
   model: k_epsilon
   velocity_scale: 0.686          # U_c
   length_scale: 0.00336          # 0.07 h_c, the inflow mixing length
   initial_intensity: 0.01        # the paper: 1 % at the inlet
   max_mixing_length: 0.0574      # kappa h_s: the log-layer length at the surface over the hole
-numerics: {wall_slip: no_slip}
+numerics: {wall_slip: no_slip, density_diffusion_interface: own_reference}
 output:
   end_time: 180.0
   interval: 1.0
