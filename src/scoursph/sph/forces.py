@@ -66,7 +66,8 @@ Across a water-sediment interface (numerics.density_diffusion_interface):
 - "pair_mean": w_ij = 1 and rho_0,ij = (rho_0,i + rho_0,j) / 2, antisymmetric in i and j;
 - "own_reference": w_ij = 1 and rho_0,ij = rho_0,i. Not antisymmetric for a water-sediment
   pair: at rest both sides gain density, (rho_0,b - rho_0,w) g |z_ij| / c^2 per pair weight
-  (measured on the 60 s still-water bed: the water surface rose by 4 dx, docs/granular.md).
+  (measured on the 60 s still-water bed: the water surface rose by 3.0 dx at dx = 12.5 mm,
+  docs/granular.md).
 Within one phase the three are the same.
 
 Pressure term across phases (numerics.pressure_term): "monaghan" (the paper's,

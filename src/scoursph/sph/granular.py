@@ -88,8 +88,13 @@ class GranularPhase:
         """The pressure that Eq. 4 takes for the live particles [Pa], as of the last
         ``save_step_start``: the SPH pressure less the pore pressure, or the skeleton pressure
         from the bed depth."""
-        pressure = s.p if self.skeleton_model is None else self.skeleton
-        return pressure[:s.n] - self.pore[:s.n]
+        return self._eq4_pressure(s)[:s.n] - self.pore[:s.n]
+
+    def _eq4_pressure(self, s) -> np.ndarray:
+        """The pressure array that Eq. 4 takes less ``self.pore``: the SPH pressure (pore
+        pressure, or zeros for the total pressure), or the skeleton pressure from the bed
+        depth (pore zeros)."""
+        return s.p if self.skeleton_model is None else self.skeleton
 
     def initialise(self, model, s) -> None:
         self.save_step_start(model, s)
@@ -103,10 +108,8 @@ class GranularPhase:
         # the work arrays first: an evaluation may come before any step (e.g. the first
         # rates of a run), and granular_viscosity writes mc_capped[i] for every particle
         self._ensure_capacity(s.capacity)
-        # Eq. 4 takes pressure - pore: the SPH pressure less the pore pressure (zeros for the
-        # total pressure), or the skeleton pressure from the bed depth less zeros
-        pressure = s.p if self.skeleton_model is None else self.skeleton
-        rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w, pressure, self.pore,
+        rheology.granular_viscosity(s.n, s.kind, KIND_FLUID, s.conc, s.u, s.w,
+                                    self._eq4_pressure(s), self.pore,
                                     s.dudx, s.dudz, s.dwdx, s.dwdz, self.rho_g, self.cohesion,
                                     self.sin_phi, self.cos_phi, self.eta_max, self.c_f,
                                     self.c1, self.c2, self.c3, s.nu, s.strain_rate,
