@@ -2,6 +2,7 @@
 
     python benchmarks/_scene_steps.py --scene t21_scour --dx 0.0125 --state FILE.npz
                                       [--window-s 0.05] [--profile] [--save-after N FILE.npz]
+                                      [--set KEY=VALUE ...]
 
 The state comes from FILE.npz (the live arrays of a ``ParticleState``, written by
 ``scene_throughput.py`` after it ran the scene for its development time), so that every code
@@ -87,8 +88,10 @@ def main():
     parser.add_argument("--window-s", type=float, default=0.05)
     parser.add_argument("--profile", action="store_true")
     parser.add_argument("--save-after", nargs=2, metavar=("STEPS", "FILE"))
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a scene override beyond the dx (repeatable)")
     args = parser.parse_args()
-    scene = load_scene(SCENES / f"{args.scene}.yaml", [f"resolution.dx={args.dx}"])
+    scene = load_scene(SCENES / f"{args.scene}.yaml", [f"resolution.dx={args.dx}", *args.set])
     if args.develop_s > 0.0:
         state, model = prepare(scene)
         model.evaluate(state)

@@ -3,6 +3,7 @@ default profile's and the paper's dx, on 1 and 2 threads.
 
     python benchmarks/scene_throughput.py [--cases sill_default t21_default ...]
         [--rounds 3] [--threads 1 2] [--profile] [--baseline-src DIR]
+        [--current-set KEY=VALUE ...]
 
 For each case the scene first runs from its initial state for its development time (the
 flow through the buffers established, the Verlet list rebuilt at the rate of moving flow);
@@ -11,7 +12,8 @@ timing then runs in its own process (``_scene_steps.py``: NUMBA_NUM_THREADS fixe
 numba starts) over a window of fixed simulated time from that state, alternating thread
 counts and, with --baseline-src, the code of another source tree (its ``src`` directory put
 first on PYTHONPATH, e.g. a ``git worktree`` of an older commit) over --rounds rounds; the
-CSV holds medians over rounds. --profile adds the share of a step spent outside compiled
+CSV holds medians over rounds. --current-set gives the current code's runs scene overrides
+(an option the baseline lacks, e.g. materials.sand.skip_resting=true). --profile adds the share of a step spent outside compiled
 code (cProfile over a second window; an upper bound, see ``_scene_steps.py``).
 
 Writes benchmarks/results/scene_throughput.csv and scene_throughput.png (particle-steps/s
@@ -36,6 +38,7 @@ CASES = {
     "sill_default": ("sill_fixed_bed", 0.01, 1.0, 0.1),
     "t21_default": ("t21_scour", 0.0125, 1.0, 0.1),
     "t21_8mm": ("t21_scour", 0.0085, 1.0, 0.05),
+    "t21_5mm": ("t21_scour", 0.005, 1.0, 0.02),
     "sill_paper": ("sill_fixed_bed", 0.002, 0.02, 0.003),
     "t21_paper": ("t21_scour", 0.002, 0.02, 0.003),
 }
@@ -95,6 +98,7 @@ def main():
     parser.add_argument("--profile", action="store_true")
     parser.add_argument("--baseline-src", type=Path)
     parser.add_argument("--output", default="scene_throughput")
+    parser.add_argument("--current-set", nargs="*", default=[], metavar="KEY=VALUE")
     args = parser.parse_args()
     codes = [("current", None)] + ([("baseline", args.baseline_src)] if args.baseline_src
                                    else [])
@@ -105,8 +109,9 @@ def main():
         for round_ in range(args.rounds):
             for threads in args.threads:
                 for code, src in codes:
+                    overrides = [] if src else [f"--set={o}" for o in args.current_set]
                     r = child(["--scene", scene, "--dx", str(dx), "--state", str(state),
-                               "--window-s", str(window_s)]
+                               "--window-s", str(window_s), *overrides]
                               + (["--profile"] if args.profile else []), src, threads)
                     r.update(case=case, scene=scene, dx_m=dx, develop_s=develop_s,
                              threads=threads, code=code,

@@ -82,3 +82,21 @@ def test_water_is_hydrostatic_below_the_surface_rows(default_bed):
     # rows under the surface lie 20-25 Pa above hydrostatic (+34, +13, +8, +5 % measured),
     # not asserted
     assert np.all(np.abs(error[4:]) < 0.05)
+
+
+@pytest.mark.slow
+def test_skipping_the_resting_bed_leaves_the_bed_at_rest_unchanged(tmp_path_factory):
+    """dx = 5 mm (at 12.5 mm the four rows of this bed are all within 2h + skin of the water,
+    so none rests): with ``materials.sand.skip_resting`` the surfaces and the Eq. 4 pressure
+    of every row stay as computing every particle gives them, within 0.01 dx and 1 %."""
+    dx = 0.005
+    full = run_60s(tmp_path_factory, dx)
+    skipped = run_60s(tmp_path_factory, dx, "materials.sand.skip_resting=true")
+    for a, b in zip(full, skipped):
+        assert abs(a.sand_surface_shift - b.sand_surface_shift) < 0.01 * dx
+        assert abs(a.water_surface_shift - b.water_surface_shift) < 0.01 * dx
+    error_full, error_skipped = full[-1].effective_error(), skipped[-1].effective_error()
+    print("Eq. 4 pressure / submerged weight - 1, every particle: "
+          + " ".join(f"{e:+.4f}" for e in error_full)
+          + "; skipping the resting ones: " + " ".join(f"{e:+.4f}" for e in error_skipped))
+    assert np.all(np.abs(error_full - error_skipped) < 0.01)

@@ -120,3 +120,34 @@ def test_50_degree_slope_fails(tmp_path_factory):
     moved, before, after = bank_over_60_s(tmp_path_factory, "sediment_slope_50deg", "50 deg")
     assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
     assert after < before - 4.0
+
+
+# -- resting sediment (materials.<sand>.skip_resting, sph/resting_sediment.py) ----------------
+SKIP_RESTING = "materials.sand.skip_resting=true"
+
+
+@pytest.fixture(scope="module")
+def steep_resting(tmp_path_factory):
+    return run(tmp_path_factory, "sediment_slope_steep", SKIP_RESTING)
+
+
+@pytest.fixture(scope="module")
+def mild_resting(tmp_path_factory):
+    return run(tmp_path_factory, "sediment_slope_mild", SKIP_RESTING)
+
+
+def test_slopes_keep_their_verdicts_when_resting_sediment_is_skipped(steep, mild, steep_resting,
+                                                                     mild_resting):
+    """Leaving the resting bed out of the step changes neither verdict (the criteria of the
+    two tests above), and the steep face slumps to the same angle within 1 deg."""
+    moved = displacement(*mild_resting)
+    assert moved.max() < 0.5 * DX
+    moved = displacement(*steep_resting)
+    assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
+    full, skipped = face_angle(steep[1]), face_angle(steep_resting[1])
+    print(f"60 deg slope after 1.5 s: face {full:.2f} deg computing every particle, "
+          f"{skipped:.2f} deg skipping the resting ones")
+    assert abs(full - skipped) < 1.0
+    for first, last in (steep_resting, mild_resting):
+        a, b = sediment_by_pid(first), sediment_by_pid(last)
+        assert np.array_equal(a["pid"], b["pid"]) and a["mass"].sum() == b["mass"].sum()

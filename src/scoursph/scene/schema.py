@@ -57,6 +57,12 @@ MATERIAL = {
                          "description": "the particles freezing may hold: sediment with "
                                         "c > c2 (where Eq. 6 begins to blend in Eq. 4) or "
                                         "c > c3 (where Eq. 6 is Eq. 4 alone)"},
+        "skip_resting": {"type": "boolean", "default": False,
+                         "description": "leave out of the step the frozen bed particles whose "
+                                        "neighbours are all frozen or walls: they keep the "
+                                        "state they had at rest and act only as neighbours "
+                                        "(sph/resting_sediment.py); a speed option, not in "
+                                        "the paper"},
     },
 }
 

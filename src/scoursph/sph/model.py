@@ -80,6 +80,12 @@ def build_components(scene) -> list:
         # after turbulence: the Eq. 6 blend takes the nu it finds as the eddy viscosity
         from .granular import GranularPhase
         components.append(GranularPhase(scene))
+        if scene.sediment["skip_resting"]:
+            if not scene.sediment["freeze_unyielded"]:
+                raise ValueError(f"materials.{scene.sediment['name']}.skip_resting: true needs "
+                                 f"freeze_unyielded: true (only frozen particles can rest)")
+            from .resting_sediment import RestingSediment
+            components.append(RestingSediment())
     for spec in scene.config.get("inflow", []):
         components.append(InflowBuffer(spec, scene))
     for spec in scene.config.get("outflow", []):
@@ -135,8 +141,10 @@ class Model:
         self.needs_geometry = (renormalize or self.stress_divergence
                                or any(getattr(c, "needs_velocity_gradient", False)
                                       for c in self.components))
-        self.geometry_terms = self._terms_of("geometry_terms")
-        self.force_terms = self._terms_of("force_terms")
+        self.geometry_terms = self._single_hook("geometry_terms")
+        self.force_terms = self._single_hook("force_terms")
+        self.resting_mask = self._single_hook("resting_mask")
+        self.walls_in_geometry = self._single_hook("walls_in_geometry")
         self.steps_done = 0
         self.last_dt = 0.0       # [s], read by end-of-step hooks (the tailgate's clock)
         self.running_dt = 0.0    # [s], running mean of dt over about DT_MEMORY_STEPS steps
@@ -155,11 +163,12 @@ class Model:
         for hook in self._hooks("initialise"):
             hook(self, s)
 
-    def _terms_of(self, name):
-        """The one component hook that gives the extra argument of a sweep, or None."""
+    def _single_hook(self, name):
+        """The one component hook of this name (the extra argument of a sweep, the resting
+        particles), or None."""
         hooks = self._hooks(name)
         if len(hooks) > 1:
-            raise ValueError(f"two components add {name} to the same sweep")
+            raise ValueError(f"two components give {name}")
         return hooks[0] if hooks else None
 
     def _hooks(self, name):
@@ -181,10 +190,8 @@ class Model:
         self.rebuild_neighbours(s)
 
     def rebuild_neighbours(self, s: ParticleState) -> None:
-        """The Verlet list of the current positions and what follows from it: the index lists
-        of the force sweep (moving particles) and the geometry sweep (those and the walls near
-        them), the blocks of the wall sweep and the wall particles with no moving neighbour
-        (``walls.quiet_walls``)."""
+        """The Verlet list of the current positions and the sweep lists that follow from it
+        (``update_sweep_lists``)."""
         n = s.n
         largest = build_neighbour_list(s.x, s.z, s.kind, KIND_WALL, n, *self.grid.args(),
                                        self.search_radius, self.period_x, self.neighbours,
@@ -192,15 +199,37 @@ class Model:
         self.x_at_build[:n] = s.x[:n]
         self.z_at_build[:n] = s.z[:n]
         self.layout_at_build = s.layout
+        self.update_sweep_lists(s)
+        self.builds += 1
+        if largest > self.neighbours.shape[1]:
+            raise NeighbourOverflow(
+                f"a particle has {largest} neighbours, the table holds "
+                f"{self.neighbours.shape[1]}: the flow is compressed far beyond weak compressibility")
+
+    def update_sweep_lists(self, s: ParticleState) -> None:
+        """The index lists of the current neighbour list: the targets of the force sweep
+        (the moving particles: non-wall, less any that a component lets rest,
+        ``resting_sediment``), of the geometry sweep (those and the wall particles near
+        them), the blocks of the wall sweep, and the wall particles with no non-wall
+        neighbour, set quiet (``walls.quiet_walls``)."""
+        n = s.n
         wall = s.kind[:n] == KIND_WALL
+        near_fluid = self.moving_count[:n] > 0
+        walls_near_fluid = np.flatnonzero(wall & near_fluid)
+        active = ~wall
+        walls_in_geometry = walls_near_fluid
+        if self.resting_mask is not None:
+            active &= ~self.resting_mask(self, s)
+            walls_in_geometry = walls_near_fluid[self.walls_in_geometry(self, s, walls_near_fluid)]
+        in_geometry = active.copy()
+        in_geometry[walls_in_geometry] = True
         # unsigned: an index read from a signed array gets numba's negative-index wraparound
         # at every use (1 thread: 0.96x of the loop over 0..n-1 with int64, 0.99-1.00x with uint32)
-        self.moving_ids = np.flatnonzero(~wall).astype(np.uint32)
+        self.moving_ids = np.flatnonzero(active).astype(np.uint32)
         self.moving_parts = runs_per_thread(self.count[self.moving_ids])
-        near_fluid = self.moving_count[:n] > 0
-        self.geometry_ids = np.flatnonzero(~wall | near_fluid).astype(np.uint32)
-        self.wall_blocks = walls.wall_blocks(np.flatnonzero(wall & near_fluid),
-                                             self.neighbours, self.moving_count)
+        self.geometry_ids = np.flatnonzero(in_geometry).astype(np.uint32)
+        self.wall_blocks = walls.wall_blocks(walls_near_fluid, self.neighbours,
+                                             self.moving_count)
         # built once per rebuild: assembled at each call, the 23 arguments cost 6 us, 12 % of
         # the sweep on the sill at dx = 2 mm
         self.wall_sweep_arguments = self.wall_blocks + (
@@ -209,11 +238,14 @@ class Model:
             s.u_mirror, s.w_mirror)
         walls.quiet_walls(np.flatnonzero(wall & ~near_fluid), s.p, s.rho, s.rho_ref,
                           s.u_grad, s.w_grad, s.u_mirror, s.w_mirror)
-        self.builds += 1
-        if largest > self.neighbours.shape[1]:
-            raise NeighbourOverflow(
-                f"a particle has {largest} neighbours, the table holds "
-                f"{self.neighbours.shape[1]}: the flow is compressed far beyond weak compressibility")
+
+    def activate(self, ids: np.ndarray, wall_ids: np.ndarray) -> None:
+        """Make the particles ``ids`` (uint32, resting until now) targets of the force and
+        geometry sweeps again, and the wall particles ``wall_ids`` (uint32, near them and
+        not yet in it) targets of the geometry sweep, until the next ``update_sweep_lists``."""
+        self.moving_ids = np.concatenate((self.moving_ids, ids))
+        self.moving_parts = runs_per_thread(self.count[self.moving_ids])
+        self.geometry_ids = np.concatenate((self.geometry_ids, ids, wall_ids))
 
     def evaluate(self, s: ParticleState) -> None:
         """Rates of change a, D rho/Dt and the XSPH velocity of the current state."""
