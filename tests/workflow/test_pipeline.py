@@ -61,8 +61,11 @@ def test_dry_run_of_default_profile_plans_every_output(workdir):
     assert jobs["make_table2_willmott"] == 1
     sweep = yaml.safe_load((workdir / "config/config.yaml").read_text())["regime_sweep"]
     assert len(sweep["points"]) >= 8
-    # runs: dam break, sill, the sweep and the T21 resolution pair
-    assert jobs["run_sph"] == 2 + len(sweep["points"]) + 2
+    # runs: dam break, sill, the sweep and the T21 runs of the sensitivity figure (the
+    # resolution pair among them)
+    t21 = yaml.safe_load((workdir / "config/config.yaml").read_text())["t21"]
+    assert {t21["main"], t21["table2"]["reference"]} <= set(t21["sensitivity"])
+    assert jobs["run_sph"] == 2 + len(sweep["points"]) + len(t21["sensitivity"])
     # the studies: every case of each, PySPH beside the speed-accuracy cases
     studies = yaml.safe_load((workdir / "config/config.yaml").read_text())["studies"]
     speed = studies["speed_accuracy"]
