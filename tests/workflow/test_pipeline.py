@@ -103,6 +103,19 @@ def test_dry_run_of_paper_profile_runs_every_sensitivity_variant(workdir):
         assert f"results/sims/t21_scour/{variant}/particles.h5" in result.stdout, variant
 
 
+def test_dry_run_of_reference_profile_shows_the_fine_t21_run(workdir):
+    """config/reference.yaml, merged over the default: the figures come from T21 at 5 mm over
+    0-70 s, on both cores, with the probes and the late snapshots inside the run."""
+    result = snakemake(workdir, "-n", "-p", "--configfile", "config/reference.yaml")
+    assert result.returncode == 0, result.stderr[-2000:]
+    command = next(line for line in result.stdout.splitlines()
+                   if "run_sph" in line and "results/sims/t21_scour/dx5mm_70s " in line)
+    for expected in ("resolution.dx=0.005", "output.end_time=70.0",
+                     "output.probes.from_time=40.0", "output.snapshot_windows.1.from=68.5"):
+        assert expected in command, (expected, command)
+    assert "results/sims/t21_scour/dx12mm/particles.h5" in result.stdout
+
+
 def test_test_profile_end_to_end_then_nothing_to_do(workdir):
     first = snakemake(workdir, "--configfile", "config/test.yaml")
     assert first.returncode == 0, first.stderr[-3000:]
