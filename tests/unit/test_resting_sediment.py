@@ -1,8 +1,9 @@
 """Resting sediment (sph/resting_sediment.py): which particles rest, which wake, on a
 neighbour table written by hand, and the model's sweep lists with and without the option."""
 import numpy as np
+import pytest
 
-from scoursph.scene import load_scene
+from scoursph.scene import SceneError, load_scene
 from scoursph.run import prepare
 from scoursph.sph.resting_sediment import (RestingSediment, resting_flags, set_zero,
                                            wake_disturbed, walls_of)
@@ -81,3 +82,16 @@ def test_the_model_leaves_resting_particles_out_of_both_sweeps():
     assert not np.isin(ids, model.moving_ids).any() and not np.isin(ids, model.geometry_ids).any()
     assert np.array_equal(np.sort(np.concatenate((model.moving_ids, ids))), non_wall)
     assert np.all(state.live("drho")[ids] == 0.0) and np.all(state.live("frozen")[ids] == 1)
+
+
+def test_skipping_resting_sediment_without_freezing_is_refused_by_name():
+    with pytest.raises(SceneError, match=r"materials\.sand\.skip_resting.*freeze_unyielded"):
+        load_scene(SCENES / "sediment_bed_still_water.yaml",
+                   ["materials.sand.skip_resting=true", "materials.sand.freeze_unyielded=false"])
+
+
+def test_a_scene_without_the_option_builds_no_resting_component():
+    scene = load_scene(SCENES / "sediment_bed_still_water.yaml", ["resolution.dx=0.0125"])
+    _, model = prepare(scene)
+    assert model.resting_mask is None
+    assert not any(isinstance(c, RestingSediment) for c in model.components)

@@ -224,6 +224,10 @@ def _check_consistency(config: dict) -> None:
         if m["phase"] == "water" and "viscosity" not in m:
             raise SceneError(f"missing key 'materials.{name}.viscosity' (water needs a "
                              f"kinematic viscosity in m^2/s)")
+        if m.get("skip_resting", False) and not m.get("freeze_unyielded", True):
+            raise SceneError(f"'materials.{name}.skip_resting' = true needs "
+                             f"'materials.{name}.freeze_unyielded' = true (only frozen "
+                             f"particles can rest)")
     if config["output"]["interval"] > config["output"]["end_time"]:
         raise SceneError("'output.interval' must not exceed 'output.end_time'")
     if d.get("periodic_x", False):

@@ -80,10 +80,7 @@ def build_components(scene) -> list:
         # after turbulence: the Eq. 6 blend takes the nu it finds as the eddy viscosity
         from .granular import GranularPhase
         components.append(GranularPhase(scene))
-        if scene.sediment["skip_resting"]:
-            if not scene.sediment["freeze_unyielded"]:
-                raise ValueError(f"materials.{scene.sediment['name']}.skip_resting: true needs "
-                                 f"freeze_unyielded: true (only frozen particles can rest)")
+        if scene.sediment["skip_resting"]:      # the scene checks it comes with freezing
             from .resting_sediment import RestingSediment
             components.append(RestingSediment())
     for spec in scene.config.get("inflow", []):
