@@ -5,8 +5,10 @@ description: >
   upstream end with its crest at the original bed level z = 0 and a vertical downstream face
   at x = 0; critical inflow over the crest, h1 = h_c = 0.048 m at U_c = 0.686 m/s
   (q = 0.0329 m^2/s); downstream a flat saturated sand bed with its surface at z = 0 from
-  x = 0 to 1.2 m (the paper's 1.2 m domain), 0.2 m deep on a rigid bottom (at least 2 z_s =
-  0.17 m, so the hole never reaches it); the water leaves over a rigid end sill whose crest is
+  x = 0 to 1.2 m (the paper's 1.2 m domain), 0.2 m deep on a rigid bottom (measured need
+  0.165 m: the measured z_s = 0.084 m, plus the 0.056 m below the bed surface from which sand
+  moved more than 0.1 dx in the open bed over 0-180 s at 12.5 mm, plus 2 dx; along the sill
+  face and the end wall sand moved from 0.131 m down, docs/t21_scour.md); the water leaves over a rigid end sill whose crest is
   the original bed level, as in a flume, so the sand cannot drain out; the outlet holds
   h2 = 0.056 m above the original bed (paper Sect. 3.1). Values the paper does not give are
   marked "chosen" with their reason. No constant is tuned towards the measured scour.
