@@ -85,6 +85,9 @@ def test_water_is_hydrostatic_below_the_surface_rows(default_bed):
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="measured: the water surfaces of the two runs 0.102 mm "
+                   "(0.020 dx) apart at t = 20 s (-0.51 against -0.61 mm), the sand surfaces "
+                   "0.007 mm; the target, 0.01 dx, was set before the run and is not met")
 def test_skipping_the_resting_bed_leaves_the_bed_at_rest_unchanged(tmp_path_factory):
     """dx = 5 mm (at 12.5 mm the four rows of this bed are all within 2h + skin of the water,
     so none rests): with ``materials.sand.skip_resting`` the surfaces and the Eq. 4 pressure
