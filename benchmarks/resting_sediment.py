@@ -106,13 +106,13 @@ def plot(runs: dict, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-    for name, path in runs.items():
+    for name, run in runs.items():
         style = "-" if name.startswith("full") else "--"
-        bed = read_bed_record(path)
+        bed = read_bed_record(run)
         axes[0].plot(bed["x"], bed.isel(time=-1), style, lw=1, label=name)
-        scour = read_scour_record(path)
+        scour = read_scour_record(run)
         axes[1].plot(scour.index, scour["max_depth"] * 1e3, style, lw=1, label=name)
-        log = read_log(path)
+        log = read_log(run)
         if name == "skip":
             axes[2].plot(log["t"], log["n_resting"], label="resting")
             axes[2].plot(log["t"], log["n_frozen"], label="frozen")
