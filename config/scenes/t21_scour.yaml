@@ -36,8 +36,9 @@ materials:
   #   --set inflow.0.regulation=net_discharge --set outflow.0.velocity=hold_depth
   # chosen (speed, not physics): the frozen bed whose neighbours are all frozen is left out
   # of the step (skip_resting, sph/resting_sediment.py): 2.2x / 1.6x the steps per second at
-  # dx = 12.5 mm on 1 / 2 threads, bed and z_s within the spread of the run itself over
-  # 0-20 s (docs/granular.md, "Resting sediment")
+  # dx = 12.5 mm on 1 / 2 threads; over 0-20 s the bed and z_s differ as much as two runs
+  # that differ in round-off alone, and a systematic z_s effect of a few mm is not excluded
+  # (docs/granular.md, "Resting sediment")
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
          yield_pressure: effective, skip_resting: true}
