@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-PHASE_SEDIMENT, KIND_FLUID = 1, 0
+from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT
 
 
 def sediment_by_id(snapshot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -17,6 +17,10 @@ from .lattice import shape_vertices
 from .release import RELEASED_FACES
 from .schema import MATERIAL, NUMERICS_DEFAULTS, SCENE_SCHEMA
 
+# the schema's (paper's) defaults of a material's optional keys
+MATERIAL_DEFAULTS = {key: spec["default"] for key, spec in MATERIAL["properties"].items()
+                     if "default" in spec}
+
 
 class SceneError(ValueError):
     """A scene file or override is invalid. The message is one line meant for the user."""
@@ -73,9 +77,7 @@ class Scene:
         if len(names) > 1:
             raise SceneError(f"scene {self.name}: the granular model takes one sediment "
                              f"material, got {', '.join(names)}")
-        defaults = {key: spec["default"] for key, spec in MATERIAL["properties"].items()
-                    if "default" in spec}
-        return {**defaults, **self.config["materials"][names[0]], "name": names[0]}
+        return {**MATERIAL_DEFAULTS, **self.config["materials"][names[0]], "name": names[0]}
 
     def _water_block_heights(self) -> list:
         """The z of the vertices of each initial water block [m]."""
@@ -224,7 +226,8 @@ def _check_consistency(config: dict) -> None:
         if m["phase"] == "water" and "viscosity" not in m:
             raise SceneError(f"missing key 'materials.{name}.viscosity' (water needs a "
                              f"kinematic viscosity in m^2/s)")
-        if m.get("skip_resting", False) and not m.get("freeze_unyielded", True):
+        material = {**MATERIAL_DEFAULTS, **m}
+        if material["skip_resting"] and not material["freeze_unyielded"]:
             raise SceneError(f"'materials.{name}.skip_resting' = true needs "
                              f"'materials.{name}.freeze_unyielded' = true (only frozen "
                              f"particles can rest)")

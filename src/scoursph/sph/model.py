@@ -141,7 +141,6 @@ class Model:
         self.geometry_terms = self._single_hook("geometry_terms")
         self.force_terms = self._single_hook("force_terms")
         self.resting_mask = self._single_hook("resting_mask")
-        self.walls_in_geometry = self._single_hook("walls_in_geometry")
         self.steps_done = 0
         self.last_dt = 0.0       # [s], read by end-of-step hooks (the tailgate's clock)
         self.running_dt = 0.0    # [s], running mean of dt over about DT_MEMORY_STEPS steps
@@ -216,8 +215,9 @@ class Model:
         active = ~wall
         walls_in_geometry = walls_near_fluid
         if self.resting_mask is not None:
-            active &= ~self.resting_mask(self, s)
-            walls_in_geometry = walls_near_fluid[self.walls_in_geometry(self, s, walls_near_fluid)]
+            resting, wall_needed = self.resting_mask(self, s, walls_near_fluid)
+            active &= ~resting
+            walls_in_geometry = walls_near_fluid[wall_needed]
         in_geometry = active.copy()
         in_geometry[walls_in_geometry] = True
         # unsigned: an index read from a signed array gets numba's negative-index wraparound

@@ -6,17 +6,18 @@ holds its velocity at zero, and with all its neighbours at rest nothing changes 
 
 A sediment particle *rests* when it is frozen and every non-wall particle of its
 neighbour-list row (all within 2h + skin, ``neighbours``) is frozen too. A resting particle
-is no target of the step's sweeps: its position and velocity stay (as a frozen particle's),
-its density, k and epsilon stay at the values they had when it came to rest (its rates are
-set to zero), and it still acts as a neighbour of the particles around it with that state, as
-a wall particle does. A wall particle whose non-wall neighbours all rest leaves the wall sweep
-too and keeps its last pressure, which only resting particles read.
+is no target of the force and geometry sweeps: its position and velocity stay (as a frozen
+particle's), its density, k and epsilon stay at the values they had when it came to rest (its
+rates are set to zero), and it still acts as a neighbour of the particles around it with that
+state, as a wall particle does. A wall particle whose non-wall neighbours all rest leaves the
+geometry sweep too and keeps its M and velocity gradient, which only resting particles read
+(it stays in the wall sweep).
 
 A resting particle wakes at the end of the first step in which it, or one of its non-wall
-neighbours, is no longer frozen (``end_of_step``): the model then derives its sweep lists
-anew (``Model.update_sweep_lists``), as it does at every neighbour-list rebuild. The one step
-of delay is the step in which the neighbour started to move; the resting particle's
-concentration (Eq. 3) cannot change before a neighbour moves.
+neighbours, is no longer frozen (``end_of_step``): it and the wall particles next to it are
+appended to the sweep lists (``Model.activate``) until the next neighbour-list rebuild
+classifies anew. The one step of delay is the step in which the neighbour started to move;
+the resting particle's concentration (Eq. 3) cannot change before a neighbour moves.
 
 Built by ``model.build_components`` only for a scene whose sediment asks for it: a scene
 without sediment has no such component and pays nothing.
@@ -114,9 +115,11 @@ class RestingSediment:
         self.resting_ids = np.zeros(0, dtype=np.uint32)
         self.woken = 0          # particles woken between sweep-list updates, over the run
 
-    def resting_mask(self, model, s) -> np.ndarray:
-        """The particles that rest now, as a boolean array over the live ones; their rates are
-        set to zero. Called by ``Model.update_sweep_lists``."""
+    def resting_mask(self, model, s, walls_near_fluid) -> tuple[np.ndarray, np.ndarray]:
+        """(the particles that rest now, as a boolean array over the live ones; which of the
+        wall particles ``walls_near_fluid`` the geometry sweep still needs: those near a
+        particle that does not rest, whose M and velocity gradient a pair sweep reads). The
+        resting particles' rates are set to zero. Called by ``Model.update_sweep_lists``."""
         if self.resting.size < s.capacity:
             self.resting = np.zeros(s.capacity, dtype=np.int8)
             self.woken_ids = np.zeros(s.capacity, dtype=np.uint32)
@@ -127,16 +130,9 @@ class RestingSediment:
         mask = self.resting[:n] == 1
         self.resting_ids = np.flatnonzero(mask).astype(np.uint32)
         set_zero(self.resting_ids, (s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, s.dk, s.deps))
-        return mask
-
-    def walls_in_geometry(self, model, s, wall_ids) -> np.ndarray:
-        """Which of the wall particles ``wall_ids`` (those near non-wall ones) the geometry
-        sweep needs: those near a particle that does not rest, whose M and velocity gradient
-        a pair sweep reads. The others keep their last values (their neighbours are at
-        rest). Called by ``Model.update_sweep_lists`` after ``resting_mask``."""
-        walls_near_active(wall_ids, self.resting, model.neighbours, model.moving_count,
+        walls_near_active(walls_near_fluid, self.resting, model.neighbours, model.moving_count,
                           self.wall_near_active)
-        return self.wall_near_active[wall_ids] == 1
+        return mask, self.wall_near_active[walls_near_fluid] == 1
 
     def end_of_step(self, model, s) -> None:
         """Wake the resting particles whose neighbourhood moved in this step."""
