@@ -9,7 +9,7 @@ d50 = 1.8 mm, grains 2650 kg/m^3, porosity 0.4, chi = 10 Pa, phi = 41 deg, eta_m
 m^2/s, c_f = 0.01, c1-c3 = 0.3/0.6/0.99; no density diffusion across the interface), the
 slope set for each Shields number theta = rho_w g h S / ((rho_s - rho_w) g d50). Variants
 (``VARIANTS``) change only the choices the paper leaves open: the freezing rule and the
-pressure of Eq. 4. One run per (variant, theta), one thread, run directories under
+pressure of Eq. 4 and the viscosity of a water-sand pair. One run per (variant, theta), one thread, run directories under
 results/verification/bed_load/. Measured with ``scoursph.post.channel`` over the last
 ``--window`` seconds: the grain volume flux per unit width q_s [m^2/s] from the particles'
 displacements between consecutive snapshots (``sediment_flux``; (1 - n) times the bulk
@@ -41,6 +41,7 @@ VARIANTS = {
     "no_freezing": ["materials.sand.freeze_unyielded=false"],
     "freeze_above_c3": ["materials.sand.freeze_above=c3"],
     "bed_depth_pressure": ["materials.sand.yield_pressure=bed_depth"],
+    "harmonic": ["numerics.interface_viscosity=harmonic"],
 }
 
 

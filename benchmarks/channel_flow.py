@@ -10,7 +10,9 @@ rho g h S = 2.91 Pa):
   function of sph/turbulence.py (which has no roughness length);
 - sand_immobile: config/scenes/channel_sand_bed.yaml, the paper's sand held immobile by a
   cohesion of 1e5 Pa (every bed particle unyielded, so the freezing rule holds all that its
-  static test admits), all other constants the paper's.
+  static test admits), all other constants the paper's;
+- sand_immobile_harmonic: the same with the harmonic water-sand pair viscosity
+  (numerics.interface_viscosity = harmonic, sph/forces.py).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -41,8 +43,11 @@ OUT = REPO / "results/verification"
 G, RHO_W, RHO_S, RHO_BED, D50, POROSITY = 9.81, 1000.0, 2650.0, 1990.0, 0.0018, 0.4
 K_S = 2.5 * D50
 DEPTH, LENGTH, C_MU = 0.1, 0.4, 0.09
-SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml"}
-CASE_SETTINGS = {"rigid": [], "sand_immobile": ["materials.sand.cohesion=100000.0"]}
+SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml",
+          "sand_immobile_harmonic": "channel_sand_bed.yaml"}
+CASE_SETTINGS = {"rigid": [], "sand_immobile": ["materials.sand.cohesion=100000.0"],
+                 "sand_immobile_harmonic": ["materials.sand.cohesion=100000.0",
+                                            "numerics.interface_viscosity=harmonic"]}
 
 
 def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> list:

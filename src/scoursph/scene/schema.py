@@ -164,6 +164,12 @@ SCENE_SCHEMA = {
                     "description": "pair pressure term of Eq. 1: p_i/rho_i^2 + p_j/rho_j^2 "
                                    "(monaghan, the paper's) or (p_i + p_j)/(rho_i rho_j) "
                                    "(colagrossi_landrini); sph/forces.py"},
+                "interface_viscosity": {
+                    "enum": ["arithmetic", "harmonic"],
+                    "description": "viscosity of a water-sediment pair in the viscous and "
+                                   "k-epsilon diffusion terms: nu_i + nu_j (arithmetic, the "
+                                   "paper's Eq. 2) or 4 nu_i nu_j / (nu_i + nu_j) (harmonic); "
+                                   "sph/forces.py"},
                 "artificial_viscosity": {"type": "number", "minimum": 0, "maximum": 1},
                 "wall_slip": {"enum": ["no_slip", "free_slip"]},
                 "viscous_operator": {"enum": ["laplacian", "stress_divergence"]},
@@ -310,6 +316,7 @@ NUMERICS_DEFAULTS = {
     "density_diffusion": 0.1,
     "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",
+    "interface_viscosity": "arithmetic",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",
     "viscous_operator": "laplacian",

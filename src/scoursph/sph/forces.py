@@ -70,6 +70,16 @@ Across a water-sediment interface (numerics.density_diffusion_interface):
   docs/granular.md).
 Within one phase the three are the same.
 
+Viscosity of a pair of two phases (numerics.interface_viscosity): "arithmetic" (default),
+nu_i + nu_j as in a single phase, or "harmonic", 4 nu_i nu_j / (nu_i + nu_j), twice the
+harmonic mean (the usual multiphase choice, e.g. Hu & Adams 2006, J. Comput. Phys. 213:844:
+it keeps the shear stress continuous across an interface between two viscosities, as
+conductances in series). Both are used for the momentum and the k-epsilon diffusion of the
+pair. Across a water-sediment interface where the sand carries eta_max = 0.01 m^2/s and the
+water nu_t ~ 1e-4 m^2/s, the arithmetic pair viscosity is 50 times the water's and ties the
+first water rows to the bed (docs/granular.md, "The flow's stress on the bed"); the harmonic
+one is twice the smaller of the two. Within one phase both give nu_i + nu_j.
+
 Pressure term across phases (numerics.pressure_term): "monaghan" (the paper's,
 p_i / rho_i^2 + p_j / rho_j^2) or "colagrossi_landrini" ((p_i + p_j) / (rho_i rho_j),
 Colagrossi & Landrini 2003, J. Comput. Phys. 191:448, consistent across a density ratio).
@@ -105,13 +115,23 @@ def pair_kernel(x, z, i, j, period_x, h):
 
 
 @njit(inline="always", cache=True)
-def viscous_coefficient(mass_j, inv_rho_mean, nu_i, nu_j, a11, a12, a21, a22, m11_j, m12_j,
+def pair_viscosity_sum(nu_i, nu_j, harmonic):
+    """The pair's nu_i + nu_j of the viscous and Eq. 2 diffusion terms [m^2/s]: the arithmetic
+    sum (harmonic = 0), or twice the harmonic mean, 4 nu_i nu_j / (nu_i + nu_j) (harmonic = 1,
+    a pair of two phases with numerics.interface_viscosity = harmonic; module docstring)."""
+    total = nu_i + nu_j
+    return total + harmonic * (4.0 * nu_i * nu_j / (total + 1.0e-300) - total)
+
+
+@njit(inline="always", cache=True)
+def viscous_coefficient(mass_j, inv_rho_mean, nu_sum, a11, a12, a21, a22, m11_j, m12_j,
                         m21_j, m22_j, dx, dz, gx, gz, inv_r2):
     """(m_j / rho_ij) (nu_i + nu_j) (x_ij . G_ij) / (r^2 + 0.01 h^2) with the pair-symmetric
-    G_ij = 1/2 (M_i + M_j) grad W_ij (the Laplacian viscous term, module docstring). [1/s]"""
+    G_ij = 1/2 (M_i + M_j) grad W_ij (the Laplacian viscous term, module docstring); nu_sum is
+    the pair's nu_i + nu_j (``pair_viscosity_sum``). [1/s]"""
     sgx, sgz = renormalized(0.5 * (a11 + m11_j), 0.5 * (a12 + m12_j),
                             0.5 * (a21 + m21_j), 0.5 * (a22 + m22_j), gx, gz)
-    return mass_j * inv_rho_mean * (nu_i + nu_j) * (dx * sgx + dz * sgz) * inv_r2
+    return mass_j * inv_rho_mean * nu_sum * (dx * sgx + dz * sgz) * inv_r2
 
 
 @njit(parallel=True, cache=True, fastmath=True)
@@ -137,10 +157,11 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).
     diffusion_coef = delta h c [m^2/s]; interface = (phase, cross_phase_weight,
-    hydrostatic_mix, colagrossi_weight): the particles' phases, w_ij of a pair of two phases
-    (1 or 0), the weight of rho_0,j in rho_0,ij (0 own reference, 0.5 pair mean) and the
-    weight of the Colagrossi-Landrini pressure term (1) against Monaghan's (0), module
-    docstring; alpha: Monaghan artificial viscosity (0 in the
+    hydrostatic_mix, colagrossi_weight, harmonic_weight): the particles' phases, w_ij of a
+    pair of two phases (1 or 0), the weight of rho_0,j in rho_0,ij (0 own reference, 0.5 pair
+    mean), the weight of the Colagrossi-Landrini pressure term (1) against Monaghan's (0) and
+    whether a pair of two phases takes the harmonic mean viscosity (1) or the arithmetic (0)
+    in the momentum and the k-epsilon diffusion, module docstring; alpha: Monaghan artificial viscosity (0 in the
     paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
     [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
     where the wall particle has one and along x_i - x_j where it is zero. Writes a [m/s^2],
@@ -170,7 +191,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
     viscosity_scale = alpha * sound_speed * h
-    phase, cross_phase_weight, hydrostatic_mix, colagrossi_weight = interface
+    phase, cross_phase_weight, hydrostatic_mix, colagrossi_weight, harmonic_weight = interface
     monaghan_weight = 1.0 - colagrossi_weight
     if turbulence is not None:
         (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
@@ -222,8 +243,10 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 pressure = mass_j * (pair_pressure
                                      - viscosity_scale * approach * inv_r2 * inv_rho_mean)
                 # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
+                cross_phase = 0.0 if phase[j] == phase_i else 1.0
+                nu_sum = pair_viscosity_sum(nu_i, nu[j], harmonic_weight * cross_phase)
                 laplacian = laplacian_weight * viscous_coefficient(
-                    mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
+                    mass_j, inv_rho_mean, nu_sum, a11, a12, a21, a22,
                     m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
                 acc_x += laplacian * du - pressure * gx
                 acc_z += laplacian * dw - pressure * gz
@@ -231,7 +254,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 pair_rho_ref = rho_ref_i + hydrostatic_mix * (rho_ref[j] - rho_ref_i)
                 hydrostatic = pair_rho_ref * inv_c2 * -(gravity_x * dx + gravity_z * dz)
                 excess = density_excess[j] - excess_i     # (p_j - p_i) / c^2
-                pair_weight = 1.0 if phase[j] == phase_i else cross_phase_weight
+                pair_weight = 1.0 + cross_phase * (cross_phase_weight - 1.0)
                 rate += (diffusion_coef * pair_weight * 2.0 * (excess - hydrostatic)
                          * (-f * r2) * inv_r2 * volume[j])
                 kernel = wendland_c2(r, h)
@@ -239,7 +262,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 smooth_u -= du * weight
                 smooth_w -= dw * weight
                 if turbulence is not None:
-                    diffusion = diffusion_weight(volume[j], nu_i, nu[j], dx, dz, cgx, cgz, inv_r2)
+                    diffusion = diffusion_weight(volume[j], nu_sum, dx, dz, cgx, cgz, inv_r2)
                     diffusion_k += diffusion * (k_i - k[j])
                     diffusion_eps += diffusion * (eps_i - eps[j])
                     shepard_j = volume[j] * kernel
@@ -277,7 +300,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 contact_z = has_normal * along * n_z + (1.0 - has_normal) * dz
                 # viscous Laplacian against the wall's ghost velocity (no-slip or free-slip)
                 laplacian = laplacian_weight * viscous_coefficient(
-                    mass_j, inv_rho_mean, nu_i, nu[j], a11, a12, a21, a22,
+                    mass_j, inv_rho_mean, nu_i + nu[j], a11, a12, a21, a22,
                     m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
                 acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * contact_x
                 acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * contact_z

@@ -123,6 +123,7 @@ class Model:
         self.diffusion_coef = self.numerics["density_diffusion"] * self.h * self.sound_speed
         self.interface_weights = forces.INTERFACE_WEIGHTS[self.numerics["density_diffusion_interface"]]
         self.colagrossi_weight = float(self.numerics["pressure_term"] == "colagrossi_landrini")
+        self.harmonic_weight = float(self.numerics["interface_viscosity"] == "harmonic")
         self.stress_divergence = self.numerics["viscous_operator"] == "stress_divergence"
         self.contact_radius = forces.CONTACT_RADIUS_IN_DX * scene.dx
         self.contact_coef = self.numerics["wall_repulsion"] * self.sound_speed ** 2
@@ -290,7 +291,8 @@ class Model:
                            s.m11, s.m12, s.m21, s.m22, 0.0 if self.stress_divergence else 1.0,
                            self.walls_only_push, self.local_wall, *self.gravity,
                            self.sound_speed, self.diffusion_coef,
-                           (s.phase, *self.interface_weights, self.colagrossi_weight),
+                           (s.phase, *self.interface_weights, self.colagrossi_weight,
+                            self.harmonic_weight),
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
                            self.contact_radius, self.contact_coef, s.wall_nx, s.wall_nz,
                            s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, terms)

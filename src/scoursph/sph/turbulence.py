@@ -67,11 +67,12 @@ def eddy_viscosity(n, k, eps, c_mu, kind, moving_kind, nu):
 
 
 @njit(inline="always", cache=True)
-def diffusion_weight(volume_j, nu_i, nu_j, dx, dz, cgx, cgz, inv_r2):
+def diffusion_weight(volume_j, nu_sum, dx, dz, cgx, cgz, inv_r2):
     """Pair weight of the diffusion terms of Eq. 2, V_j (nu_i + nu_j) x_ij . grad^ W_ij /
     (r^2 + 0.01 h^2) [m^2/s]: sum_j weight (k_i - k_j) is sigma_k div(nu / sigma_k grad k)_i.
-    (cgx, cgz) = grad^ W_ij [1/m^3], inv_r2 = 1 / (r^2 + 0.01 h^2) [1/m^2]."""
-    return volume_j * (nu_i + nu_j) * (dx * cgx + dz * cgz) * inv_r2
+    nu_sum is the pair's nu_i + nu_j (``forces.pair_viscosity_sum``), (cgx, cgz) = grad^ W_ij
+    [1/m^3], inv_r2 = 1 / (r^2 + 0.01 h^2) [1/m^2]."""
+    return volume_j * nu_sum * (dx * cgx + dz * cgz) * inv_r2
 
 
 @njit(inline="always", cache=True)
