@@ -66,3 +66,20 @@ def test_a_dx_coarser_than_a_block_is_refused_before_the_run():
     with pytest.raises(SceneError, match=r"'fluid.0' is 0.1 m thick: fewer than 2 particles "
                                          r"across at 'resolution.dx' = 0.5 m"):
         load_scene(SCENES / "dam_break.yaml", ["resolution.dx=0.5"])
+
+
+@pytest.mark.parametrize("override, expected", [
+    ("materials.sand.concentration_thresholds=[0.6,0.3,0.99]",
+     "'materials.sand.concentration_thresholds' = [0.6, 0.3, 0.99] must increase"),
+    ("materials.sand.pore_water_level=0.1",
+     "'materials.sand.pore_water_level' needs 'materials.sand.yield_pressure' = 'effective'"),
+    ("numerics.interface_viscosity=geometric", "(allowed: arithmetic, harmonic)"),
+])
+def test_bad_sediment_options_give_one_line_error_and_exit_2(tmp_path, override, expected):
+    # checked with the scene, before any particle is built: no traceback, nothing written
+    result = run_cli("run", str(SCENES / "sediment_bed_still_water.yaml"), "--out",
+                     str(tmp_path / "run"), "--set", override)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and expected in lines[0] and "Traceback" not in result.stderr
+    assert not (tmp_path / "run").exists()

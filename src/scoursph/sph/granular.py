@@ -34,13 +34,8 @@ class GranularPhase:
         self.sin_phi, self.cos_phi = math.sin(phi), math.cos(phi)
         self.eta_max = float(prm["eta_max"])
         self.c_f = float(prm["suspension_friction"])
+        # c1 < c2 < c3 and pore_water_level only with yield_pressure effective: scene checks
         self.c1, self.c2, self.c3 = (float(c) for c in prm["concentration_thresholds"])
-        if not self.c1 < self.c2 < self.c3:
-            raise ValueError(f"materials.{prm['name']}.concentration_thresholds must increase")
-        if "pore_water_level" in prm and prm["yield_pressure"] != "effective":
-            raise ValueError(f"materials.{prm['name']}.pore_water_level needs yield_pressure: "
-                             f"effective (it is {prm['yield_pressure']!r}, which has no pore "
-                             f"pressure)")
         waters = [m for m in scene.materials.values() if m.phase == "water"]
         rho_pore = waters[0].density if waters else 0.0
         effective = prm["yield_pressure"] == "effective" and bool(waters)
