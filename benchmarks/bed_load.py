@@ -8,10 +8,10 @@ config/scenes/channel_sand_bed.yaml (water 0.1 m deep over 0.05 m of the paper's
 d50 = 1.8 mm, grains 2650 kg/m^3, porosity 0.4, chi = 10 Pa, phi = 41 deg, eta_max = 0.01
 m^2/s, c_f = 0.01, c1-c3 = 0.3/0.6/0.99; no density diffusion across the interface), the
 slope set for each Shields number theta = rho_w g h S / ((rho_s - rho_w) g d50). Variants
-(``VARIANTS``) change only the choices the paper leaves open: the freezing rule and the
-pressure of Eq. 4 and the viscosity of a water-sand pair. One run per (variant, theta), one thread, run directories under
-results/verification/bed_load/. Measured with ``scoursph.post.channel`` over the last
-``--window`` seconds: the grain volume flux per unit width q_s [m^2/s] from the particles'
+(``VARIANTS``) change only the choices the paper leaves open: the freezing rule, the
+pressure of Eq. 4 and the viscosity of a water-sand pair. One run per (variant, theta), one
+thread, run directories under results/verification/bed_load/. Measured with
+``scoursph.post.channel`` over the last ``--window`` seconds: the grain volume flux per unit width q_s [m^2/s] from the particles'
 displacements between consecutive snapshots (``sediment_flux``; (1 - n) times the bulk
 volume), also from the snapshots' velocities as a check; q_* = q_s / sqrt((s - 1) g d50^3)
 against Wong & Parker (2006) 3.97 (theta - 0.0495)^1.5 and Meyer-Peter & Mueller (1948)

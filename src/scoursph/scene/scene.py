@@ -231,9 +231,8 @@ def _check_consistency(config: dict) -> None:
             raise SceneError(f"'materials.{name}.skip_resting' = true needs "
                              f"'materials.{name}.freeze_unyielded' = true (only frozen "
                              f"particles can rest)")
-        thresholds = material.get("concentration_thresholds")
-        if m["phase"] == "sediment" and thresholds and not (
-                thresholds[0] < thresholds[1] < thresholds[2]):
+        thresholds = material["concentration_thresholds"]
+        if m["phase"] == "sediment" and not thresholds[0] < thresholds[1] < thresholds[2]:
             raise SceneError(f"'materials.{name}.concentration_thresholds' = {thresholds} must "
                              f"increase: c1 < c2 < c3 (the paper: [0.3, 0.6, 0.99])")
         if "pore_water_level" in m and material["yield_pressure"] != "effective":

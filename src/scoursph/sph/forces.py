@@ -162,8 +162,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     mean), the weight of the Colagrossi-Landrini pressure term (1) against Monaghan's (0) and
     whether a pair of two phases takes the harmonic mean viscosity (1) or the arithmetic (0)
     in the momentum and the k-epsilon diffusion, module docstring; alpha: Monaghan artificial
-    viscosity (0 in the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D
-    [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
+    viscosity (0 in the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and
+    contact_coef = D [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
     where the wall particle has one and along x_i - x_j where it is zero. Writes a [m/s^2],
     D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume, p_over_rho2,
     and density_excess are precomputed per particle (``pair_inputs``).
