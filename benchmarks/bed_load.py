@@ -42,6 +42,8 @@ VARIANTS = {
     "freeze_above_c3": ["materials.sand.freeze_above=c3"],
     "bed_depth_pressure": ["materials.sand.yield_pressure=bed_depth"],
     "harmonic": ["numerics.interface_viscosity=harmonic"],
+    "harmonic_shields": ["numerics.interface_viscosity=harmonic",
+                         "materials.sand.freeze_flow_test=shields"],
 }
 
 

@@ -197,6 +197,39 @@ def test_freezing_rule():
     assert list(frozen) == [1, 0, 0, 0, 0, 1] and held == 2
 
 
+@pytest.mark.parametrize("stress_over_critical", [0.9, 1.1])
+def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_over_critical):
+    # freeze_flow_test: shields. A uniform water field over a flat bed: in the surface layer
+    # (the top sand row, depth dx/2 < dx) the kernel mean of rho_w (c_mu^1/2 k + nu_w ||s||)
+    # over the water neighbours is that value to round-off, and it holds the row iff it is
+    # at most tau_c = 0.047 (2650 - 1000) 9.81 0.0018 = 1.369 Pa; the second row (depth
+    # 1.5 dx), though water lies within 2h of it, and the rows below carry no flow stress and
+    # are held by the flow; the sediment's own k and ||s|| (set large here) do not enter.
+    dx, h = 0.01, 0.015
+    x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
+    n = len(x)
+    critical = rheology.critical_shields_stress(0.047, 2650.0, 1000.0, (0.0, -9.81), 0.0018)
+    assert abs(critical - 0.047 * 1650.0 * 9.81 * 0.0018) < 1e-12
+    sqrt_c_mu, nu_w, rate = 0.3, 1.0e-6, 2.0
+    water_k = (stress_over_critical * critical / 1000.0 - nu_w * rate) / sqrt_c_mu
+    k = np.where(phase == 1, 100.0, water_k)
+    strain_rate = np.where(phase == 1, 1.0e3, rate)
+    conc = phase.astype(float)
+    bed_surface = 0.5 * 24 * dx
+    depth = np.maximum(bed_surface - z, 0.0)
+    stress, held = np.full(n, -1.0), np.full(n, 7, dtype=np.int8)
+    rheology.held_by_water_stress(n, x, z, np.zeros(n, np.int8), 0, phase, 1, conc, C2, depth,
+                                  dx, np.full(n, 1.0), rho_ref, k, strain_rate, nb, cnt, 0.0, h,
+                                  1000.0, nu_w, sqrt_c_mu, critical, stress, held)
+    surface = (phase == 1) & (depth < dx)
+    below = (phase == 1) & ~surface
+    assert surface.sum() == 24 and below.sum() == 24 * 11
+    assert np.allclose(stress[surface], stress_over_critical * critical, rtol=1e-12, atol=0)
+    assert np.all(held[surface] == (1 if stress_over_critical < 1 else 0))
+    assert np.all(stress[below] == 0.0) and np.all(held[below] == 1)
+    assert np.all(stress[phase == 0] == 0.0) and np.all(held[phase == 0] == 0)
+
+
 CLEAR_WATER = {
     "name": "tank", "domain": {"x_min": -0.05, "x_max": 0.25, "z_min": -0.05, "z_max": 0.2},
     "resolution": {"dx": 0.01}, "sound_speed": {"value": 10.0},

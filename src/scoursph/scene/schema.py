@@ -57,6 +57,22 @@ MATERIAL = {
                          "description": "the particles freezing may hold: sediment with "
                                         "c > c2 (where Eq. 6 begins to blend in Eq. 4) or "
                                         "c > c3 (where Eq. 6 is Eq. 4 alone)"},
+        "freeze_flow_test": {"enum": ["strain_rate", "shields"], "default": "strain_rate",
+                             "description": "the flow half of the freezing rule: the capped "
+                                            "Eq. 4 stress rho_g eta_max ||s|| below the yield "
+                                            "stress (strain_rate), or the water's turbulent "
+                                            "stress on the particle below the critical Shields "
+                                            "stress of the grain (shields, sph/rheology.py)"},
+        "grain_diameter": {**POSITIVE, "default": 0.0018,
+                           "description": "median grain diameter d50 [m] (freeze_flow_test: "
+                                          "shields)"},
+        "grain_density": {**POSITIVE, "default": 2650.0,
+                          "description": "density of the grains [kg/m^3] (freeze_flow_test: "
+                                         "shields)"},
+        "critical_shields": {**POSITIVE, "default": 0.047,
+                             "description": "critical Shields number theta_c [-] "
+                                            "(freeze_flow_test: shields; Meyer-Peter & Mueller "
+                                            "1948)"},
         "skip_resting": {"type": "boolean", "default": False,
                          "description": "leave out of the step the frozen bed particles whose "
                                         "neighbours are all frozen or walls: they keep the "

@@ -8,7 +8,8 @@ model's evaluation (``rheology`` holds the compiled sweeps and the equations):
     geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
     viscosity:      Eq. 6 blend of the viscosity found (molecular + eddy, set by the
                     turbulence component if any) with Eqs. 4 and 5
-    after_forces:   freeze unyielded bed particles
+    after_forces:   freeze unyielded bed particles (the flow half from the strain rate, or
+                    from the water's stress against the critical Shields stress)
 """
 import math
 
@@ -19,6 +20,7 @@ from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, ParticleState
+from .turbulence import DEFAULTS as TURBULENCE_DEFAULTS
 
 
 class GranularPhase:
@@ -60,12 +62,33 @@ class GranularPhase:
         self.freeze_above = self.c2 if prm["freeze_above"] == "c2" else self.c3
         self.static_limit = (rheology.submerged_gravity(scene.gravity, self.rho_g, rho_pore)
                              * self.sin_phi)
+        # freeze_flow_test: shields reads the water's stress (rheology module docstring)
+        self.flow_test = prm["freeze_flow_test"]
+        self.critical_stress = rheology.critical_shields_stress(
+            float(prm["critical_shields"]), float(prm["grain_density"]), rho_pore,
+            scene.gravity, float(prm["grain_diameter"]))
+        # the surface layer's depth [m]: the bed-depth rule with a unit weight
+        self.surface_model = (BedDepthPressure(d["x_min"], d["x_max"], scene.dx, 1.0)
+                              if self.flow_test == "shields" else None)
+        self.surface_layer = scene.dx
+        self.water_viscosity = waters[0].viscosity if waters else 0.0
+        self.rho_water = rho_pore
+        turbulence = scene.config.get("turbulence") or {}
+        self.sqrt_c_mu = (math.sqrt(float({**TURBULENCE_DEFAULTS, **turbulence}["c_mu"]))
+                          if turbulence else 0.0)
         self.mc_capped = np.zeros(0, dtype=np.int8)
+        self.held_by_stress = np.zeros(0, dtype=np.int8)
+        self.flow_stress = np.zeros(0)
+        self.surface_depth = np.zeros(0)
         self.frozen_count = 0
 
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
             self.mc_capped = np.zeros(capacity, dtype=np.int8)
+            if self.flow_test == "shields":
+                self.held_by_stress = np.zeros(capacity, dtype=np.int8)
+                self.flow_stress = np.zeros(capacity)
+                self.surface_depth = np.zeros(capacity)
             self.pore = np.zeros(capacity)
             if self.skeleton_model is not None:
                 self.skeleton = np.zeros(capacity)
@@ -78,6 +101,8 @@ class GranularPhase:
             self.pore_model.update(s, KIND_FLUID, KIND_WALL, self.pore)
         if self.skeleton_model is not None:
             self.skeleton_model.update(s, KIND_FLUID, KIND_WALL, self.skeleton)
+        if self.surface_model is not None:
+            self.surface_model.update(s, KIND_FLUID, KIND_WALL, self.surface_depth)
 
     def yield_pressure(self, s) -> np.ndarray:
         """The pressure that Eq. 4 takes for the live particles [Pa], as of the last
@@ -112,14 +137,28 @@ class GranularPhase:
 
     def after_forces(self, model, s) -> None:
         n = s.n
-        if self.freeze:
-            self.frozen_count = rheology.freeze_unyielded(
-                n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
-                self.mc_capped, s.ax, s.az, self.static_limit, s.frozen)
+        if not self.freeze:
+            return
+        held_by_flow = self.mc_capped
+        if self.flow_test == "shields":
+            rheology.held_by_water_stress(
+                n, s.x, s.z, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc,
+                self.freeze_above, self.surface_depth, self.surface_layer, s.mass, s.rho,
+                s.k, s.strain_rate, model.neighbours,
+                model.moving_count, model.period_x, model.h, self.rho_water,
+                self.water_viscosity, self.sqrt_c_mu, self.critical_stress, self.flow_stress,
+                self.held_by_stress)
+            held_by_flow = self.held_by_stress
+        self.frozen_count = rheology.freeze_unyielded(
+            n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
+            held_by_flow, s.ax, s.az, self.static_limit, s.frozen)
 
     def log_fields(self, model, s) -> dict:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
-        return {"n_frozen": int(self.frozen_count),
+        fields = {}
+        if self.flow_test == "shields":
+            fields["bed_flow_stress_max_Pa"] = float(self.flow_stress[:s.n].max(initial=0.0))
+        return {**fields, "n_frozen": int(self.frozen_count),
                 "granular_nu_max_m2_s": float(s.live("nu")[sediment].max(initial=0.0))}
 
 

@@ -24,12 +24,21 @@ c_i > c3 with freeze_above: c3) is held at rest when it is unyielded in both sen
     to hold it) is within the Coulomb friction cone of its submerged weight,
     |a_i| <= g' sin phi with g' = |g| (1 - rho_pore / rho_g). On an infinite cohesionless
     slope of angle theta at rest, |a_i| = g' sin theta, so this is theta <= phi.
+The flow half reads the strain rate (``freeze_flow_test: strain_rate``, above) or, with
+``freeze_flow_test: shields``, the stress of the water on the grains of the bed surface (not
+in the paper; see docs/granular.md): a bed particle of the surface layer (its centre less
+than one particle spacing below the local bed surface, ``bed_depth``) is held while the
+kernel mean over its water neighbours j of tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) (the
+turbulent stress of the log layer, as in a wall function, plus the molecular one) is at most
+the critical Shields stress theta_c (rho_s - rho_w) |g| d50 of one grain. The flow puts no
+stress on a bed particle below the surface layer: only the static half can release it.
 """
 import math
 
 from numba import njit, prange
 
 from .kernel import wendland_c2
+from .neighbours import pair_offset
 
 
 @njit(inline="always", cache=True)
@@ -106,22 +115,63 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
 
 
 @njit(parallel=True, cache=True)
+def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
+                         depth, surface_layer, mass, rho, k, strain_rate, neighbours,
+                         moving_count, period_x, h, rho_water, nu_water, sqrt_c_mu,
+                         critical_stress, flow_stress, held):
+    """The flow half of ``freeze_flow_test: shields`` (module docstring) for the bed particles
+    (sediment, c > c_bed). In the surface layer (depth below the bed surface [m] under
+    surface_layer [m]): flow_stress[i] = sum_j V_j W_ij tau_j / sum_j V_j W_ij over the water
+    neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa] (0 without water
+    neighbours), and held[i] = 1 if it is at most critical_stress [Pa]; deeper bed particles
+    get flow_stress 0 and held 1, the other particles flow_stress 0 and held 0."""
+    for i in prange(n):
+        flow_stress[i] = 0.0
+        held[i] = 0
+        if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
+            continue
+        if depth[i] >= surface_layer:
+            held[i] = 1
+            continue
+        weighted, weights = 0.0, 0.0
+        for t in range(moving_count[i]):
+            j = neighbours[i, t]
+            if phase[j] == granular_phase:
+                continue
+            dx, dz = pair_offset(x, z, i, j, period_x)
+            weight = mass[j] / rho[j] * wendland_c2((dx * dx + dz * dz) ** 0.5, h)
+            weighted += weight * rho_water * (sqrt_c_mu * k[j] + nu_water * strain_rate[j])
+            weights += weight
+        if weights > 0.0:
+            flow_stress[i] = weighted / weights
+        held[i] = 1 if flow_stress[i] <= critical_stress else 0
+
+
+@njit(parallel=True, cache=True)
 def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
-                     mc_unclamped_above_cap, ax, az, static_limit, frozen):
+                     held_by_flow, ax, az, static_limit, frozen):
     """Freezing rule: frozen = 1 for unyielded bed particles (module docstring).
 
-    A bed particle is sediment with c > c_bed (c2 or c3, ``freeze_above``). It is held if its uncapped Eq. 4 exceeds eta_max
-    and |a| <= static_limit = g' sin phi [m/s^2]. Returns the number held.
+    A bed particle is sediment with c > c_bed (c2 or c3, ``freeze_above``). It is held if the
+    flow holds it (held_by_flow = 1: its uncapped Eq. 4 exceeds eta_max, or the water's
+    stress on it is below the critical Shields stress) and |a| <= static_limit = g' sin phi
+    [m/s^2]. Returns the number held.
     """
     held = 0
     for i in prange(n):
         frozen[i] = 0
         if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
             continue
-        if mc_unclamped_above_cap[i] and ax[i] * ax[i] + az[i] * az[i] <= static_limit ** 2:
+        if held_by_flow[i] and ax[i] * ax[i] + az[i] * az[i] <= static_limit ** 2:
             frozen[i] = 1
             held += 1
     return held
+
+
+def critical_shields_stress(theta_c: float, rho_grain: float, rho_water: float, gravity,
+                            d50: float) -> float:
+    """theta_c (rho_s - rho_w) |g| d50: the bed stress that sets a grain in motion. [Pa]"""
+    return theta_c * (rho_grain - rho_water) * math.hypot(*gravity) * d50
 
 
 def submerged_gravity(gravity, rho_g: float, rho_pore: float) -> float:
