@@ -36,13 +36,16 @@ from channel_flow import (D50, DEPTH, G, LENGTH, OUT, POROSITY, RHO_BED, RHO_S, 
                           flow_settings, run_case, window_snapshots)
 from scoursph.post import channel
 
+# the paper's choices: the arithmetic pair of Eq. 2, freezing above c2 by the strain rate
+PAPER = ["numerics.interface_viscosity=arithmetic", "materials.sand.freeze_flow_test=strain_rate"]
 VARIANTS = {
-    "paper": [],                                             # scene: freezing above c2
-    "no_freezing": ["materials.sand.freeze_unyielded=false"],
-    "freeze_above_c3": ["materials.sand.freeze_above=c3"],
-    "bed_depth_pressure": ["materials.sand.yield_pressure=bed_depth"],
-    "harmonic": ["numerics.interface_viscosity=harmonic"],
-    "harmonic_shields": ["numerics.interface_viscosity=harmonic",
+    "paper": PAPER,
+    "no_freezing": PAPER + ["materials.sand.freeze_unyielded=false"],
+    "freeze_above_c3": PAPER + ["materials.sand.freeze_above=c3"],
+    "bed_depth_pressure": PAPER + ["materials.sand.yield_pressure=bed_depth"],
+    "harmonic": ["numerics.interface_viscosity=harmonic",
+                 "materials.sand.freeze_flow_test=strain_rate"],
+    "harmonic_shields": ["numerics.interface_viscosity=harmonic",      # the defaults
                          "materials.sand.freeze_flow_test=shields"],
 }
 

@@ -10,9 +10,10 @@ rho g h S = 2.91 Pa):
   function of sph/turbulence.py (which has no roughness length);
 - sand_immobile: config/scenes/channel_sand_bed.yaml, the paper's sand held immobile by a
   cohesion of 1e5 Pa (every bed particle unyielded, so the freezing rule holds all that its
-  static test admits), all other constants the paper's;
+  static test admits, with the strain-rate flow test), the paper's arithmetic water-sand
+  pair viscosity, all other constants the paper's;
 - sand_immobile_harmonic: the same with the harmonic water-sand pair viscosity
-  (numerics.interface_viscosity = harmonic, sph/forces.py).
+  (numerics.interface_viscosity = harmonic, the default; sph/forces.py).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -45,9 +46,12 @@ K_S = 2.5 * D50
 DEPTH, LENGTH, C_MU = 0.1, 0.4, 0.09
 SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml",
           "sand_immobile_harmonic": "channel_sand_bed.yaml"}
-CASE_SETTINGS = {"rigid": [], "sand_immobile": ["materials.sand.cohesion=100000.0"],
-                 "sand_immobile_harmonic": ["materials.sand.cohesion=100000.0",
-                                            "numerics.interface_viscosity=harmonic"]}
+# immobile: a cohesion far above any stress, held by the strain-rate freezing test (the
+# Shields test would release the surface layer whatever the cohesion)
+IMMOBILE = ["materials.sand.cohesion=100000.0", "materials.sand.freeze_flow_test=strain_rate"]
+CASE_SETTINGS = {"rigid": [],
+                 "sand_immobile": IMMOBILE + ["numerics.interface_viscosity=arithmetic"],
+                 "sand_immobile_harmonic": IMMOBILE + ["numerics.interface_viscosity=harmonic"]}
 
 
 def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> list:

@@ -204,7 +204,8 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     # over the water neighbours is that value to round-off, and it holds the row iff it is
     # at most tau_c = 0.047 (2650 - 1000) 9.81 0.0018 = 1.369 Pa; the second row (depth
     # 1.5 dx), though water lies within 2h of it, and the rows below carry no flow stress and
-    # are held by the flow; the sediment's own k and ||s|| (set large here) do not enter.
+    # take the strain-rate form (here a made-up pattern of it); the sediment's own k and ||s||
+    # (set large here) do not enter.
     dx, h = 0.01, 0.015
     x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
     n = len(x)
@@ -217,16 +218,18 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     conc = phase.astype(float)
     bed_surface = 0.5 * 24 * dx
     depth = np.maximum(bed_surface - z, 0.0)
+    strain_rate_form = (np.arange(n) % 2).astype(np.int8)
     stress, held = np.full(n, -1.0), np.full(n, 7, dtype=np.int8)
     rheology.held_by_water_stress(n, x, z, np.zeros(n, np.int8), 0, phase, 1, conc, C2, depth,
                                   dx, np.full(n, 1.0), rho_ref, k, strain_rate, nb, cnt, 0.0, h,
-                                  1000.0, nu_w, sqrt_c_mu, critical, stress, held)
+                                  1000.0, nu_w, sqrt_c_mu, critical, strain_rate_form, stress,
+                                  held)
     surface = (phase == 1) & (depth < dx)
     below = (phase == 1) & ~surface
     assert surface.sum() == 24 and below.sum() == 24 * 11
     assert np.allclose(stress[surface], stress_over_critical * critical, rtol=1e-12, atol=0)
     assert np.all(held[surface] == (1 if stress_over_critical < 1 else 0))
-    assert np.all(stress[below] == 0.0) and np.all(held[below] == 1)
+    assert np.all(stress[below] == 0.0) and np.array_equal(held[below], strain_rate_form[below])
     assert np.all(stress[phase == 0] == 0.0) and np.all(held[phase == 0] == 0)
 
 

@@ -57,12 +57,14 @@ MATERIAL = {
                          "description": "the particles freezing may hold: sediment with "
                                         "c > c2 (where Eq. 6 begins to blend in Eq. 4) or "
                                         "c > c3 (where Eq. 6 is Eq. 4 alone)"},
-        "freeze_flow_test": {"enum": ["strain_rate", "shields"], "default": "strain_rate",
+        "freeze_flow_test": {"enum": ["strain_rate", "shields"], "default": "shields",
                              "description": "the flow half of the freezing rule: the capped "
                                             "Eq. 4 stress rho_g eta_max ||s|| below the yield "
-                                            "stress (strain_rate), or the water's turbulent "
-                                            "stress on the particle below the critical Shields "
-                                            "stress of the grain (shields, sph/rheology.py)"},
+                                            "stress (strain_rate), or, for the bed's surface "
+                                            "layer under water, the water's turbulent stress "
+                                            "on it below the critical Shields stress of the "
+                                            "grain and the strain-rate test elsewhere "
+                                            "(shields, sph/rheology.py)"},
         "grain_diameter": {**POSITIVE, "default": 0.0018,
                            "description": "median grain diameter d50 [m] (freeze_flow_test: "
                                           "shields)"},
@@ -332,7 +334,7 @@ NUMERICS_DEFAULTS = {
     "density_diffusion": 0.1,
     "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",
-    "interface_viscosity": "arithmetic",
+    "interface_viscosity": "harmonic",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",
     "viscous_operator": "laplacian",

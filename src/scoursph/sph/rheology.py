@@ -25,13 +25,14 @@ c_i > c3 with freeze_above: c3) is held at rest when it is unyielded in both sen
     |a_i| <= g' sin phi with g' = |g| (1 - rho_pore / rho_g). On an infinite cohesionless
     slope of angle theta at rest, |a_i| = g' sin theta, so this is theta <= phi.
 The flow half reads the strain rate (``freeze_flow_test: strain_rate``, above) or, with
-``freeze_flow_test: shields``, the stress of the water on the grains of the bed surface (not
-in the paper; see docs/granular.md): a bed particle of the surface layer (its centre less
-than one particle spacing below the local bed surface, ``bed_depth``) is held while the
-kernel mean over its water neighbours j of tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) (the
-turbulent stress of the log layer, as in a wall function, plus the molecular one) is at most
-the critical Shields stress theta_c (rho_s - rho_w) |g| d50 of one grain. The flow puts no
-stress on a bed particle below the surface layer: only the static half can release it.
+``freeze_flow_test: shields``, for the grains of the bed surface, the stress of the water on
+them (not in the paper; see docs/granular.md): a bed particle of the surface layer (its
+centre less than one particle spacing below the local bed surface, ``bed_depth``) with water
+neighbours is held while the kernel mean over its water neighbours j of
+tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) (the turbulent stress of the log layer, as in a
+wall function, plus the molecular one) is at most the critical Shields stress
+theta_c (rho_s - rho_w) |g| d50 of one grain. Below the surface layer, and where no water
+touches it, the strain-rate form applies.
 """
 import math
 
@@ -118,20 +119,21 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
 def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
                          depth, surface_layer, mass, rho, k, strain_rate, neighbours,
                          moving_count, period_x, h, rho_water, nu_water, sqrt_c_mu,
-                         critical_stress, flow_stress, held):
+                         critical_stress, mc_unclamped_above_cap, flow_stress, held):
     """The flow half of ``freeze_flow_test: shields`` (module docstring) for the bed particles
     (sediment, c > c_bed). In the surface layer (depth below the bed surface [m] under
     surface_layer [m]): flow_stress[i] = sum_j V_j W_ij tau_j / sum_j V_j W_ij over the water
-    neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa] (0 without water
-    neighbours), and held[i] = 1 if it is at most critical_stress [Pa]; deeper bed particles
-    get flow_stress 0 and held 1, the other particles flow_stress 0 and held 0."""
+    neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa], and held[i] = 1 if it is
+    at most critical_stress [Pa]. Deeper bed particles and those without water neighbours get
+    flow_stress 0 and the strain-rate form, held = mc_unclamped_above_cap; the other particles
+    flow_stress 0 and held 0."""
     for i in prange(n):
         flow_stress[i] = 0.0
         held[i] = 0
         if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
             continue
+        held[i] = mc_unclamped_above_cap[i]
         if depth[i] >= surface_layer:
-            held[i] = 1
             continue
         weighted, weights = 0.0, 0.0
         for t in range(moving_count[i]):
@@ -144,7 +146,7 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
             weights += weight
         if weights > 0.0:
             flow_stress[i] = weighted / weights
-        held[i] = 1 if flow_stress[i] <= critical_stress else 0
+            held[i] = 1 if flow_stress[i] <= critical_stress else 0
 
 
 @njit(parallel=True, cache=True)
