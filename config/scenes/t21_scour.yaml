@@ -26,14 +26,16 @@ materials:
   # loose uniform sand; not given), so the saturated bulk density is
   # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the effective pressure,
   # the pore water hydrostatic below the water pressure on the bed (sph/pore_pressure.py)
-  # The scene keeps the earlier bed options (yield_pressure: effective here, and
-  # numerics.density_diffusion_interface: own_reference below), the flat gravity and the
-  # zero-gradient outlet: with the mobile-bed defaults, the bed slope and the depth-holding
-  # outlet, the 12.5 mm run drained the sand at the outlet and stopped unstable at t = 75 s
-  # (a particle with 93 neighbours, docs/t21_scour.md). That set is
-  #   --set materials.sand.yield_pressure=bed_depth
-  #   --set numerics.density_diffusion_interface=same_phase --set "gravity=[0.08436, -9.80964]"
+  # The scene keeps the earlier bed options (yield_pressure: effective and the strain-rate
+  # freezing test here; numerics.density_diffusion_interface: own_reference and the
+  # arithmetic pair viscosity below), the flat gravity and the zero-gradient outlet, with
+  # which the default profile was measured. The mobile-bed defaults with the bed slope and
+  # the depth-holding outlet are the set
+  #   --set materials.sand.yield_pressure=bed_depth --set materials.sand.freeze_flow_test=shields
+  #   --set numerics.density_diffusion_interface=same_phase --set numerics.interface_viscosity=harmonic
+  #   --set "gravity=[0.08436, -9.80964]"
   #   --set inflow.0.regulation=net_discharge --set outflow.0.velocity=hold_depth
+  # (docs/t21_scour.md, "The Shields surface test in T21": what it gives over 0-180 s)
   # chosen (speed, not physics): the frozen bed whose neighbours are all frozen is left out
   # of the step (skip_resting, sph/resting_sediment.py): 2.2x / 1.6x the steps per second at
   # dx = 12.5 mm on 1 / 2 threads; over 0-20 s the bed and z_s differ as much as two runs
@@ -41,7 +43,7 @@ materials:
   # (docs/granular.md, "Resting sediment")
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
-         yield_pressure: effective, skip_resting: true}
+         yield_pressure: effective, freeze_flow_test: strain_rate, skip_resting: true}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
@@ -65,7 +67,8 @@ turbulence:
   length_scale: 0.00336          # 0.07 h_c, the inflow mixing length
   initial_intensity: 0.01        # the paper: 1 % at the inlet
   max_mixing_length: 0.0574      # kappa h_s: the log-layer length at the surface over the hole
-numerics: {wall_slip: no_slip, density_diffusion_interface: own_reference}
+numerics: {wall_slip: no_slip, density_diffusion_interface: own_reference,
+           interface_viscosity: arithmetic}
 output:
   end_time: 180.0
   interval: 1.0
