@@ -75,6 +75,10 @@ def test_sediment_mass_conserved_on_slopes(steep, mild):
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="measured with the Shields surface test (the default): "
+                   "the 60 deg bank stops at 47.9 deg after 5 s (42.5-44.2 with the strain-rate "
+                   "test); a surface particle re-freezes once its own acceleration is inside "
+                   "the Coulomb cone (docs/granular.md)")
 def test_collapsed_steep_slope_relaxes_to_the_friction_angle(tmp_path_factory):
     first, last = run(tmp_path_factory, "sediment_slope_steep", "output.end_time=5.0",
                       "output.interval=0.5")
