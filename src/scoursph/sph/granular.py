@@ -20,7 +20,7 @@ from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, ParticleState
-from .turbulence import DEFAULTS as TURBULENCE_DEFAULTS
+from .turbulence import model_constants
 
 
 class GranularPhase:
@@ -67,14 +67,18 @@ class GranularPhase:
         self.critical_stress = rheology.critical_shields_stress(
             float(prm["critical_shields"]), float(prm["grain_density"]), rho_pore,
             scene.gravity, float(prm["grain_diameter"]))
-        # the surface layer's depth [m]: the bed-depth rule with a unit weight
-        self.surface_model = (BedDepthPressure(d["x_min"], d["x_max"], scene.dx, 1.0)
-                              if self.flow_test == "shields" else None)
-        self.surface_layer = scene.dx
+        # the surface layer (less than dx below the bed surface) from the bed-depth rule: its
+        # skeleton pressure where Eq. 4 takes it (the threshold then in Pa), else a unit-weight
+        # copy of it that gives the depth in m; one bed-surface pass per step either way
+        self.surface_model = None
+        if self.flow_test == "shields":
+            self.surface_model = (self.skeleton_model if self.skeleton_model is not None
+                                  else BedDepthPressure(d["x_min"], d["x_max"], scene.dx, 1.0))
+            self.surface_layer = self.surface_model.submerged_weight * scene.dx
         self.water_viscosity = waters[0].viscosity if waters else 0.0
         self.rho_water = rho_pore
         turbulence = scene.config.get("turbulence") or {}
-        self.sqrt_c_mu = (math.sqrt(float({**TURBULENCE_DEFAULTS, **turbulence}["c_mu"]))
+        self.sqrt_c_mu = (math.sqrt(float(model_constants(turbulence)["c_mu"]))
                           if turbulence else 0.0)
         self.mc_capped = np.zeros(0, dtype=np.int8)
         self.held_by_stress = np.zeros(0, dtype=np.int8)
@@ -85,13 +89,15 @@ class GranularPhase:
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
             self.mc_capped = np.zeros(capacity, dtype=np.int8)
-            if self.flow_test == "shields":
-                self.held_by_stress = np.zeros(capacity, dtype=np.int8)
-                self.flow_stress = np.zeros(capacity)
-                self.surface_depth = np.zeros(capacity)
             self.pore = np.zeros(capacity)
             if self.skeleton_model is not None:
                 self.skeleton = np.zeros(capacity)
+            if self.flow_test == "shields":
+                self.held_by_stress = np.zeros(capacity, dtype=np.int8)
+                self.flow_stress = np.zeros(capacity)
+                # the skeleton pressure itself where the surface model is the skeleton's
+                self.surface_depth = (self.skeleton if self.surface_model is self.skeleton_model
+                                      else np.zeros(capacity))
 
     def save_step_start(self, model, s) -> None:
         """Pore pressure of this step (after the re-sort; particles are added and removed
@@ -101,7 +107,7 @@ class GranularPhase:
             self.pore_model.update(s, KIND_FLUID, KIND_WALL, self.pore)
         if self.skeleton_model is not None:
             self.skeleton_model.update(s, KIND_FLUID, KIND_WALL, self.skeleton)
-        if self.surface_model is not None:
+        if self.surface_model is not None and self.surface_model is not self.skeleton_model:
             self.surface_model.update(s, KIND_FLUID, KIND_WALL, self.surface_depth)
 
     def yield_pressure(self, s) -> np.ndarray:

@@ -52,6 +52,12 @@ DEFAULTS = {"c_mu": 0.09, "sigma_k": 1.0, "sigma_eps": 1.3, "c_eps1": 1.44, "c_e
             "initial_intensity": 0.01, "wall_function": True}
 
 
+def model_constants(options: dict) -> dict:
+    """The model's constants (c_mu, sigma_k, ...): the scene's ``turbulence`` block over
+    ``DEFAULTS``."""
+    return {**DEFAULTS, **options}
+
+
 def inflow_turbulence(velocity: float, intensity: float, length: float, c_mu: float = 0.09):
     """k = 3/2 (I U)^2 and eps = c_mu^(3/4) k^(3/2) / length for an inflow of speed U [SI]."""
     k = 1.5 * (intensity * velocity) ** 2
@@ -129,7 +135,7 @@ class KEpsilonTurbulence:
     needs_velocity_gradient = True
 
     def __init__(self, options: dict, dx: float, water_depth: float):
-        self.c = {**DEFAULTS, **options}
+        self.c = model_constants(options)
         self.dx = dx
         # the length bound (module docstring): kappa H unless the scene gives l_max [m]
         self.max_length = float(options.get("max_mixing_length", KARMAN * water_depth))
