@@ -57,6 +57,7 @@ class ParticleState:
     capacity: int
     arrays: dict = field(default_factory=dict)
     layout: int = 0     # incremented whenever particle indices change (append, remove, permute)
+    next_pid: int = 0   # the id the next appended particle gets: ids are never reused
 
     def __post_init__(self):
         # the arrays as plain attributes too (s.x is s.arrays["x"]: the arrays are only ever
@@ -74,17 +75,24 @@ class ParticleState:
     def allocate(cls, capacity: int) -> "ParticleState":
         arrays = {name: np.zeros(capacity, dtype=np.float64) for name in FLOAT_FIELDS}
         arrays.update({name: np.zeros(capacity, dtype=np.int8) for name in INT_FIELDS})
-        arrays[ID_FIELD] = np.arange(capacity, dtype=np.int64)
+        arrays[ID_FIELD] = np.zeros(capacity, dtype=np.int64)
         arrays["m11"][:] = 1.0
         arrays["m22"][:] = 1.0
         return cls(n=0, capacity=capacity, arrays=arrays)
 
     def append(self, **columns) -> None:
-        """Append particles given as equal-length arrays (missing float fields stay zero)."""
+        """Append particles given as equal-length arrays (missing float fields stay zero).
+        Each gets a new id (``pid``), one more than the last given, unless the columns give
+        theirs: an id is never given twice, also after particles were removed."""
         count = len(next(iter(columns.values())))
         if self.n + count > self.capacity:
             raise ValueError(
                 f"particle capacity {self.capacity} exceeded: {self.n} + {count} particles")
+        ids = columns.pop(ID_FIELD, None)
+        if ids is None:
+            ids = np.arange(self.next_pid, self.next_pid + count, dtype=np.int64)
+        self.next_pid = max(self.next_pid, int(np.max(ids)) + 1 if count else 0)
+        self.arrays[ID_FIELD][self.n:self.n + count] = ids
         for name, values in columns.items():
             self.arrays[name][self.n:self.n + count] = values
         self.n += count
