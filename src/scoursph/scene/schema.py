@@ -170,6 +170,12 @@ SCENE_SCHEMA = {
                                "step's rates, one evaluation per step (PySPH's PEC default)"},
                 "courant": {"type": "number", "exclusiveMinimum": 0, "maximum": 0.5},
                 "xsph": {"type": "number", "minimum": 0, "maximum": 1},
+                "particle_shifting": {
+                    "type": "number", "minimum": 0, "maximum": 10,
+                    "description": "coefficient A [-] of the Fickian particle shifting "
+                                   "delta r = -A h U dt grad C at the end of each step "
+                                   "(not in the paper; 0 = off, the paper's scheme; Sun et "
+                                   "al. 2017 use 4); sph/shifting.py"},
                 "density_diffusion": {"type": "number", "minimum": 0, "maximum": 1},
                 "density_diffusion_interface": {
                     "enum": ["same_phase", "pair_mean", "own_reference"],
@@ -331,6 +337,7 @@ NUMERICS_DEFAULTS = {
     "integrator": "two_stage",
     "courant": 0.25,
     "xsph": 0.01,
+    "particle_shifting": 0.0,
     "density_diffusion": 0.1,
     "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",

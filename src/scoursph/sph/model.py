@@ -28,14 +28,14 @@ import math
 
 import numpy as np
 
-from . import eos, forces, integrator, timestep, walls
+from . import eos, forces, integrator, shifting, timestep, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
 from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
                          allocate_neighbour_table,
                          build_neighbour_list, cell_sort_order, max_displacement,
                          max_neighbours_for, runs_per_thread)
 from .open_boundaries import InflowBuffer, OutflowBuffer
-from .state import KIND_FLUID, KIND_WALL, ParticleState
+from .state import KIND_FLUID, KIND_WALL, PHASE_WATER, ParticleState
 from .turbulence import KEpsilonTurbulence
 
 
@@ -130,6 +130,9 @@ class Model:
         self.walls_only_push = self.numerics["wall_pressure"] in ("push_only", "local")
         self.local_wall = 1.0 if self.numerics["wall_pressure"] == "local" else 0.0
         self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
+        self.shifting_coefficient = self.numerics["particle_shifting"]
+        self.shifting_work = np.zeros((4, capacity))
+        self.surface_flags = np.zeros(capacity, dtype=np.int8)
         lean = self.numerics["method"] == "lean"
         renormalize = self.numerics["renormalization"] and not lean
         self.min_determinant = MIN_DETERMINANT if renormalize else NO_CORRECTION
@@ -323,6 +326,8 @@ class Model:
         self._advance(s, 0.5 * dt)
         self.evaluate(s)
         self._advance(s, dt)
+        if self.shifting_coefficient > 0.0:
+            self.shift_particles(s, dt, maxima[0])
         self.last_dt = dt
         for hook in self._hooks("end_of_step"):
             hook(self, s)
@@ -368,6 +373,20 @@ class Model:
         self.escaped += int(out.sum())
         self.escaped_mass += float(s.mass[:s.n][out].sum())
         s.remove(out)
+
+    def shift_particles(self, s: ParticleState, dt: float, max_speed: float) -> None:
+        """Particle shifting (``shifting``) of the water particles, by -A h U dt grad C with
+        U = max_speed [m/s], the largest fluid speed of the step. Sediment particles do not
+        shift: a shift moves a grain whatever its rheology says (a creep of the bed at the
+        rate of the flow's fastest particle)."""
+        n = s.n
+        ids = np.flatnonzero((s.kind[:n] == KIND_FLUID)
+                             & (s.phase[:n] == PHASE_WATER)).astype(np.uint32)
+        diffusion = self.shifting_coefficient * self.h * max_speed * dt
+        shifting.shift_particles(ids, s.x, s.z, s.u, s.w, self.volume, self.neighbours,
+                                 self.count, self.moving_count, self.h, self.grid.x_min, self.period_x, self.dx,
+                                 diffusion, s.dudx, s.dudz, s.dwdx, s.dwdz,
+                                 self.needs_geometry, self.shifting_work, self.surface_flags)
 
     def _advance(self, s: ParticleState, fraction_dt: float) -> None:
         integrator.advance_from_step_start(
