@@ -47,6 +47,9 @@ VARIANTS = {
                  "materials.sand.freeze_flow_test=strain_rate"],
     "harmonic_shields": ["numerics.interface_viscosity=harmonic",      # the defaults
                          "materials.sand.freeze_flow_test=shields"],
+    "harmonic_shields_shifting": ["numerics.interface_viscosity=harmonic",
+                                  "materials.sand.freeze_flow_test=shields",
+                                  "numerics.particle_shifting=4"],
 }
 
 

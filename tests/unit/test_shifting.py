@@ -16,10 +16,11 @@ def lattice():
     return (i.ravel() + 0.5) * DX, (k.ravel() + 0.5) * DX
 
 
-def shift(x, z, times):
+def shift(x, z, times, phase=None):
     """Apply the shifting `times` times at rest (no velocity correction), rebuilding the
     neighbour list each time."""
     n = len(x)
+    phase = np.zeros(n, np.int8) if phase is None else phase
     neighbours, count, moving = allocate_neighbour_table(n, 80)
     ncell = int((SIDE + 6) * DX / (2 * H)) + 1
     zero = np.zeros(n)
@@ -27,9 +28,10 @@ def shift(x, z, times):
         build_neighbour_list(x, z, np.zeros(n, np.int8), 1, n, -3 * DX, -3 * DX, 2 * H, 2 * H,
                              ncell, ncell, 2 * H, 0.0, neighbours, count, moving,
                              allocate_bins(n, ncell, ncell))
-        shift_particles(np.arange(n, dtype=np.uint32), x, z, zero, zero, np.full(n, DX * DX),
-                        neighbours, count, moving, H, 0.0, 0.0, DX, DIFFUSION, zero, zero, zero, zero,
-                        False, np.zeros((4, n)), np.zeros(n, np.int8))
+        shift_particles(np.arange(n, dtype=np.uint32), x, z, zero, zero, phase,
+                        neighbours, count,
+                        moving, H, 0.0, 0.0, DX, DIFFUSION, zero, zero, zero, zero, False,
+                        np.zeros((4, n)), np.zeros(n, np.int8))
 
 
 def test_a_square_lattice_does_not_move():
@@ -60,3 +62,23 @@ def test_a_clump_comes_apart_and_the_surface_stays(offset_in_dx):
     shift(x, z, 100)
     assert np.hypot(x[moved] - x[centre], z[moved] - z[centre]) > 0.9 * DX
     assert np.abs(z[top_rows & middle] - z_top).max() < 0.01 * DX
+
+
+def test_water_beside_the_other_phase_does_not_shift():
+    # the lower half of the block is sand (phase 1): a water pair pushed to 0.3 dx apart in
+    # the first water row keeps its places (the interface's pressure gap must not be shifted
+    # shut), while the same pair four rows up comes apart
+    x, z = lattice()
+    phase = (z < SIDE / 2 * DX).astype(np.int8)
+    pairs = []
+    for row in (SIDE // 2, SIDE // 2 + 4):
+        zc = (row + 0.5) * DX
+        a = np.argmin(np.hypot(x - 0.125, z - zc))
+        b = np.argmin(np.hypot(x - 0.135, z - zc))
+        x[b] = x[a] + 0.3 * DX
+        pairs.append((a, b))
+    (a0, b0), (a1, b1) = pairs
+    at_interface = np.array([x[a0], z[a0], x[b0], z[b0]])
+    shift(x, z, 100, phase)
+    assert np.array_equal([x[a0], z[a0], x[b0], z[b0]], at_interface)
+    assert np.hypot(x[b1] - x[a1], z[b1] - z[a1]) > 0.9 * DX

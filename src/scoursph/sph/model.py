@@ -383,7 +383,7 @@ class Model:
         ids = np.flatnonzero((s.kind[:n] == KIND_FLUID)
                              & (s.phase[:n] == PHASE_WATER)).astype(np.uint32)
         diffusion = self.shifting_coefficient * self.h * max_speed * dt
-        shifting.shift_particles(ids, s.x, s.z, s.u, s.w, self.volume, self.neighbours,
+        shifting.shift_particles(ids, s.x, s.z, s.u, s.w, s.phase, self.neighbours,
                                  self.count, self.moving_count, self.h, self.grid.x_min, self.period_x, self.dx,
                                  diffusion, s.dudx, s.dudz, s.dwdx, s.dwdz,
                                  self.needs_geometry, self.shifting_work, self.surface_flags)

@@ -3,37 +3,47 @@
 Without it, two particles of the paper's scheme that come closer than about dx / 2 stay
 together: the Wendland C2 gradient dW/dr vanishes at r = 0, so the pressure term of the pair
 tends to zero as they meet. In T21 such clumps form in the jet and sink through the frozen bed
-(docs/t21_scour.md, "Clumped particles"). Shifting moves each particle a little down the
-gradient of the particle concentration at the end of a step (Fickian shifting, Lind et al.
-2012, J. Comput. Phys. 231:1499, with the anti-clumping weight of their Eq. 15, and the
+(docs/t21_scour.md, "Clumped particles"). Shifting moves each water particle a little down
+the gradient of the particle concentration at the end of a step (Fickian shifting, Lind et
+al. 2012, J. Comput. Phys. 231:1499, with the anti-clumping weight of their Eq. 15, and the
 WCSPH diffusion coefficient of Sun et al. 2017, Comput. Phys. Commun. 211:1):
 
-    grad C_i = sum_j V_j (1 + R (W_ij / W(dx))^4) grad W_ij,      R = 0.2
+    grad C_i = dx^2 sum_j (1 + R (W_ij / W(dx))^4) grad W_ij,      R = 0.2
     delta r_i = -A h U dt grad C_i,   |delta r_i| <= MAX_SHIFT_IN_DX dx
 
-with V_j = m_j / rho_j over every neighbour (walls and both phases: a flat wall or a flat
-water-sand interface has no concentration gradient), A = numerics.particle_shifting [-], U the
-largest fluid speed of the step [m/s] and dt the step [s]; A = 4 is Sun et al.'s
-CFL Ma (2h)^2 with dt = CFL h / c. At a free surface grad C points into the fluid and would
-push the surface out. A particle whose kernel sum sum_j V_j W_ij is below SURFACE_KERNEL_SUM
-is a surface particle (0.75 on a flat surface, 1.005 inside, at h = 1.5 dx); it, and every
-particle within 2h of one, keeps only the part of its shift normal to the plain grad C, as in
-Sun et al.'s near-surface band. A particle with a wall particle within 2h does not shift
-(DualSPHysics's "no shifting near boundaries"): a wall that rises above the water hides the
-surface beside it from the kernel sum, and a corner has no direction along both walls.
-Measured on the dam break at a/40: with walls in the surface test, the water by the back
-wall was shifted up the wall at 0.1 dx per step and the run failed at t = 0.048 s; with
-walls left out of it (a wall counted as a surface), the water in the bottom corner was
-shifted into the bed at 1e-3 dx per step. The velocity is carried to the new position
-to first order, v_i += (delta r_i . grad) v_i, with the renormalized velocity gradient of the
-step's last evaluation (Lind et al. Eq. 16). Mass is untouched; momentum is conserved only
-to that first order.
+over every neighbour, A = numerics.particle_shifting [-], U the largest fluid speed of the
+step [m/s], dt the step [s]; A = 4 is Sun et al.'s CFL Ma (2h)^2 with dt = CFL h / c. C is
+the number density times the lattice volume dx^2, not sum_j (m_j / rho_j) W_ij, so that it
+measures the particles' spacing alone (the sand's m / rho differs from the water's by its
+compression, 3-4 % in the periodic channel, whose sand equation of state is soft). The
+velocity is carried to the new position to first order, v_i += (delta r_i . grad) v_i, with
+the renormalized velocity gradient of the step's last evaluation (Lind et al. Eq. 16). Mass
+is untouched; momentum is conserved only to that first order.
 
-Only water particles shift (``Model.shift_particles``): walls, buffers and sediment keep
-their places. A shifted grain would move at a rate set by the flow's fastest particle,
-whatever Eq. 6 says: measured in T21 at dx = 12.5 mm with the sediment shifted too, the sand
-by the outlet crept over the end sill and the run went unstable at t = 9.8 s (sand at
--55 kPa at the end sill's crest).
+Where it does not shift, and why (each measured):
+- **Free surface.** grad C points into the fluid and would push the surface out. A particle
+  whose kernel sum dx^2 sum_j W_ij is below SURFACE_KERNEL_SUM is a surface particle (0.75 on
+  a flat surface, 1.005 inside, at h = 1.5 dx); it, and every particle within 2h of one,
+  keeps only the part of its shift normal to the plain grad C (Sun et al.'s near-surface
+  band).
+- **Beside a wall** (a wall particle within 2h): no shift, as DualSPHysics's "no shifting
+  near boundaries". A wall that rises above the water hides the surface beside it from the
+  kernel sum, and a corner has no direction along both walls. On the dam break at a/40,
+  with walls in the surface test, the water by the back wall was shifted up the wall at
+  0.1 dx per step and the run failed at t = 0.048 s; with walls left out of it, the water in
+  the bottom corner was shifted into the bed at 1e-3 dx per step.
+- **Beside the other phase** (a sand particle within 2h of a water particle): no shift. The
+  pressure term of a water-sand pair leaves a gap at the interface in which the two sides are
+  in equilibrium; shifting the water back across it at every step made the pair force push
+  the sand down for good. In the periodic channel (theta = 0.02, dx = 12.5 mm) with the
+  interface water shifted, the first water row was shifted 0.0037 dx down at every step while
+  its velocity carried it up as much, and the four sand rows were squeezed into the bottom
+  12.5 mm in 10 s.
+- **Sediment, walls and buffers** never shift (``Model.shift_particles``). A shifted grain
+  would move at a rate set by the flow's fastest particle, whatever Eq. 6 says. (One T21 run
+  at dx = 12.5 mm that shifted the unfrozen sand too, with an earlier form that kept walls in
+  the surface test, went unstable at t = 9.8 s at the end sill's crest, sand at -55 kPa;
+  which of the two caused it was not separated.)
 """
 import math
 
@@ -48,7 +58,7 @@ MAX_SHIFT_IN_DX = 0.1           # the largest shift of one step, in dx
 
 
 @njit(parallel=True, cache=True)
-def shift_particles(ids, x, z, u, w, volume, neighbours, count, moving_count, h, x_min,
+def shift_particles(ids, x, z, u, w, phase, neighbours, count, moving_count, h, x_min,
                     period_x, dx,
                     diffusion, dudx, dudz, dwdx, dwdz, correct_velocity, work, surface):
     """Shift the particles ``ids`` (unsigned) by -diffusion grad C [m], diffusion = A h U dt
@@ -56,12 +66,13 @@ def shift_particles(ids, x, z, u, w, volume, neighbours, count, moving_count, h,
     correct_velocity, carry u, w along with the velocity gradient.
 
     moving_count: the number of non-wall neighbours at the head of each row (``neighbours``);
-    a particle with a wall neighbour within 2h is not shifted.
+    a particle with a wall neighbour, or one of another phase, within 2h is not shifted.
     work: float array (4, capacity) for the shift and the unit normal of each particle;
     surface: int8 array (capacity) for the surface flags. All shifts are found before any
     particle moves, so the result does not depend on the order of the particles."""
     w_dx = wendland_c2(dx, h)
     max_shift = MAX_SHIFT_IN_DX * dx
+    volume = dx * dx            # the lattice's: C measures the particles' spacing
     for i in prange(len(surface)):
         surface[i] = 0
     for a in prange(len(ids)):
@@ -70,13 +81,13 @@ def shift_particles(ids, x, z, u, w, volume, neighbours, count, moving_count, h,
         gz = 0.0
         plain_x = 0.0
         plain_z = 0.0
-        kernel_sum = volume[i] * wendland_c2(0.0, h)
-        near_wall = False
+        kernel_sum = volume * wendland_c2(0.0, h)
+        beside_boundary = False
         for k in range(count[i]):
             j = neighbours[i, k]
             rx, rz = pair_offset(x, z, i, j, period_x)
             r = math.sqrt(rx * rx + rz * rz)
-            f = wendland_c2_dw_over_r(r, h) * volume[j]
+            f = wendland_c2_dw_over_r(r, h) * volume
             wij = wendland_c2(r, h)
             ratio = wij / w_dx
             weight = 1.0 + ANTI_CLUMPING_WEIGHT * ratio * ratio * ratio * ratio
@@ -84,11 +95,12 @@ def shift_particles(ids, x, z, u, w, volume, neighbours, count, moving_count, h,
             gz += weight * f * rz
             plain_x += f * rx
             plain_z += f * rz
-            kernel_sum += volume[j] * wij
-            if k >= moving_count[i] and wij > 0.0:   # wall neighbours come last in the row
-                near_wall = True
-        work[0, i] = 0.0 if near_wall else -diffusion * gx
-        work[1, i] = 0.0 if near_wall else -diffusion * gz
+            kernel_sum += volume * wij
+            # wall neighbours come last in the row
+            if wij > 0.0 and (k >= moving_count[i] or phase[j] != phase[i]):
+                beside_boundary = True
+        work[0, i] = 0.0 if beside_boundary else -diffusion * gx
+        work[1, i] = 0.0 if beside_boundary else -diffusion * gz
         norm = math.sqrt(plain_x * plain_x + plain_z * plain_z)
         work[2, i] = plain_x / norm if norm > 0.0 else 0.0
         work[3, i] = plain_z / norm if norm > 0.0 else 0.0
