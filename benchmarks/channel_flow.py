@@ -14,6 +14,8 @@ rho g h S = 2.91 Pa):
   pair viscosity, all other constants the paper's;
 - sand_immobile_harmonic: the same with the harmonic water-sand pair viscosity
   (numerics.interface_viscosity = harmonic, the default; sph/forces.py).
+- rigid_shifting, sand_immobile_harmonic_shifting: rigid and sand_immobile_harmonic with the
+  water's particle shifting (numerics.particle_shifting = 4; sph/shifting.py).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -45,13 +47,19 @@ G, RHO_W, RHO_S, RHO_BED, D50, POROSITY = 9.81, 1000.0, 2650.0, 1990.0, 0.0018, 
 K_S = 2.5 * D50
 DEPTH, LENGTH, C_MU = 0.1, 0.4, 0.09
 SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml",
-          "sand_immobile_harmonic": "channel_sand_bed.yaml"}
+          "sand_immobile_harmonic": "channel_sand_bed.yaml",
+          "rigid_shifting": "channel_rigid.yaml", "rigid_shifting_1": "channel_rigid.yaml",
+          "sand_immobile_harmonic_shifting": "channel_sand_bed.yaml"}
 # immobile: a cohesion far above any stress, held by the strain-rate freezing test (the
 # Shields test would release the surface layer whatever the cohesion)
 IMMOBILE = ["materials.sand.cohesion=100000.0", "materials.sand.freeze_flow_test=strain_rate"]
 CASE_SETTINGS = {"rigid": [],
                  "sand_immobile": IMMOBILE + ["numerics.interface_viscosity=arithmetic"],
-                 "sand_immobile_harmonic": IMMOBILE + ["numerics.interface_viscosity=harmonic"]}
+                 "sand_immobile_harmonic": IMMOBILE + ["numerics.interface_viscosity=harmonic"],
+                 "rigid_shifting": ["numerics.particle_shifting=4"],
+                 "rigid_shifting_1": ["numerics.particle_shifting=1"],
+                 "sand_immobile_harmonic_shifting": IMMOBILE + [
+                     "numerics.interface_viscosity=harmonic", "numerics.particle_shifting=4"]}
 
 
 def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> list:
@@ -144,8 +152,9 @@ def main(argv=None):
         if not args.measure_only:
             run_case(SCENES[case], run,
                      flow_settings(args.theta, args.dx, args.end_time, 1.0) + CASE_SETTINGS[case],
-                     water_block=0 if case == "rigid" else 1)
-        row, zh, uu = measure(run, slope, args.dx, args.window, case != "rigid")
+                     water_block=0 if SCENES[case] == "channel_rigid.yaml" else 1)
+        row, zh, uu = measure(run, slope, args.dx, args.window,
+                              SCENES[case] != "channel_rigid.yaml")
         rows.append({"case": case, "theta": args.theta, **row})
         profiles[case] = (zh, uu)
     table = pd.DataFrame(rows)
