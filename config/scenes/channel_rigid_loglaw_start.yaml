@@ -3,9 +3,9 @@ description: >
   channel_rigid.yaml started from the rough-wall log law instead of a plug flow: the water in
   four blocks of 2 rows (at dx = 12.5 mm) at the log law's mean velocity over each block,
   u = (u*/kappa) ln(30 z / k_s) with u* = 0.054 m/s and k_s = 4.5 mm (0.563, 0.725, 0.794,
-  0.838 m/s; depth mean 0.730 m/s). Everything else as channel_rigid.yaml. It tells the
-  k-epsilon model's own state from the one that the start-up shear of a plug flow leaves
-  (docs/verification.md, "Particle shifting").
+  0.838 m/s; depth mean 0.730 m/s). Everything else as channel_rigid.yaml. It checks that the
+  developed channel does not depend on the start (measured: the same k and velocity as the
+  plug start after 40 s; docs/verification.md, "Particle shifting").
 domain: {x_min: 0.0, x_max: 0.4, z_min: -0.05, z_max: 0.2, periodic_x: true}
 gravity: [0.029135, -9.809957]
 resolution: {dx: 0.0125, h_over_dx: 1.5}

@@ -175,9 +175,8 @@ SCENE_SCHEMA = {
                     "description": "coefficient A [-] of the Fickian shifting of the "
                                    "water particles, delta r = -A h U dt grad C, at the end "
                                    "of each step (not in the paper; 0 = off, the paper's "
-                                   "scheme; Sun et al. 2017 use 4). Measured, not adopted: the "
-                                   "k-epsilon channel laminarizes with it and a mobile bed "
-                                   "goes unstable (docs/verification.md); sph/shifting.py"},
+                                   "scheme; Sun et al. 2017 use 4); measured in "
+                                   "docs/verification.md; sph/shifting.py"},
                 "density_diffusion": {"type": "number", "minimum": 0, "maximum": 1},
                 "density_diffusion_interface": {
                     "enum": ["same_phase", "pair_mean", "own_reference"],

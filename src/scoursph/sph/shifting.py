@@ -31,19 +31,21 @@ Where it does not shift, and why (each measured):
   kernel sum, and a corner has no direction along both walls. On the dam break at a/40,
   with walls in the surface test, the water by the back wall was shifted up the wall at
   0.1 dx per step and the run failed at t = 0.048 s; with walls left out of it, the water in
-  the bottom corner was shifted into the bed at 1e-3 dx per step.
+  the bottom corner was shifted into the bed at 1e-3 dx per step. (Both measured before the
+  cache guard of ``compiled_cache``; the dam break has no turbulence model.)
 - **Beside the other phase** (a sand particle within 2h of a water particle): no shift. The
   pressure term of a water-sand pair leaves a gap at the interface in which the two sides are
   in equilibrium; shifting the water back across it at every step made the pair force push
   the sand down for good. In the periodic channel (theta = 0.02, dx = 12.5 mm) with the
   interface water shifted, the first water row was shifted 0.0037 dx down at every step while
   its velocity carried it up as much, and the four sand rows were squeezed into the bottom
-  12.5 mm in 10 s.
+  12.5 mm in 10 s (the same again with a cleared cache: all 128 sand particles in the
+  bottom 12.5 mm at 40 s).
 - **Sediment, walls and buffers** never shift (``Model.shift_particles``). A shifted grain
   would move at a rate set by the flow's fastest particle, whatever Eq. 6 says. (One T21 run
   at dx = 12.5 mm that shifted the unfrozen sand too, with an earlier form that kept walls in
   the surface test, went unstable at t = 9.8 s at the end sill's crest, sand at -55 kPa;
-  which of the two caused it was not separated.)
+  which of the two caused it was not separated, and it ran before the cache guard.)
 """
 import math
 
