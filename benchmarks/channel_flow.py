@@ -15,7 +15,8 @@ rho g h S = 2.91 Pa):
 - sand_immobile_harmonic: the same with the harmonic water-sand pair viscosity
   (numerics.interface_viscosity = harmonic, the default; sph/forces.py).
 - rigid_shifting, sand_immobile_harmonic_shifting: rigid and sand_immobile_harmonic with the
-  water's particle shifting (numerics.particle_shifting = 4; sph/shifting.py).
+  water's particle shifting (numerics.particle_shifting = 4; sph/shifting.py);
+  rigid_shifting_1 with a coefficient of 1.
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts

@@ -384,9 +384,10 @@ class Model:
                              & (s.phase[:n] == PHASE_WATER)).astype(np.uint32)
         diffusion = self.shifting_coefficient * self.h * max_speed * dt
         shifting.shift_particles(ids, s.x, s.z, s.u, s.w, s.phase, self.neighbours,
-                                 self.count, self.moving_count, self.h, self.grid.x_min, self.period_x, self.dx,
-                                 diffusion, s.dudx, s.dudz, s.dwdx, s.dwdz,
-                                 self.needs_geometry, self.shifting_work, self.surface_flags)
+                                 self.count, self.moving_count, self.h, self.grid.x_min,
+                                 self.period_x, self.dx, diffusion, s.dudx, s.dudz, s.dwdx,
+                                 s.dwdz, self.needs_geometry, self.shifting_work,
+                                 self.surface_flags)
 
     def _advance(self, s: ParticleState, fraction_dt: float) -> None:
         integrator.advance_from_step_start(
