@@ -74,8 +74,8 @@ Viscosity of a pair of two phases (numerics.interface_viscosity): "arithmetic" (
 form), nu_i + nu_j as in a single phase, or "harmonic" (the default), 4 nu_i nu_j /
 (nu_i + nu_j), twice the harmonic mean (the usual multiphase choice, e.g. Hu & Adams 2006,
 J. Comput. Phys. 213:844: it keeps the shear stress continuous across an interface between
-two viscosities, as conductances in series). Both are used for the momentum and the k-epsilon diffusion of the
-pair. Across a water-sediment interface where the sand carries eta_max = 0.01 m^2/s and the
+two viscosities, as conductances in series). Both are used for the momentum and the
+k-epsilon diffusion of the pair. Across a water-sediment interface where the sand carries eta_max = 0.01 m^2/s and the
 water nu_t ~ 1e-4 m^2/s, the arithmetic pair viscosity is 50 times the water's and ties the
 first water rows to the bed (docs/granular.md, "The flow's stress on the bed"); the harmonic
 one is twice the smaller of the two. Within one phase both give nu_i + nu_j.

@@ -131,8 +131,9 @@ class Model:
         self.local_wall = 1.0 if self.numerics["wall_pressure"] == "local" else 0.0
         self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
         self.shifting_coefficient = self.numerics["particle_shifting"]
-        self.shifting_work = np.zeros((4, capacity))
-        self.surface_flags = np.zeros(capacity, dtype=np.int8)
+        if self.shifting_coefficient > 0.0:      # a scene without shifting holds none of it
+            self.shifting_work = np.zeros((4, capacity))
+            self.surface_flags = np.zeros(capacity, dtype=np.int8)
         lean = self.numerics["method"] == "lean"
         renormalize = self.numerics["renormalization"] and not lean
         self.min_determinant = MIN_DETERMINANT if renormalize else NO_CORRECTION

@@ -123,8 +123,8 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
     """The flow half of ``freeze_flow_test: shields`` (module docstring) for the bed particles
     (sediment, c > c_bed). In the surface layer (depth below the bed surface under
     surface_layer; the depth in m, or the bed-depth rule's skeleton pressure, proportional to
-    it, with surface_layer in Pa): flow_stress[i] = sum_j V_j W_ij tau_j / sum_j V_j W_ij over the water
-    neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa], and held[i] = 1 if it is
+    it, with surface_layer in Pa): flow_stress[i] = sum_j V_j W_ij tau_j / sum_j V_j W_ij over
+    the water neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa], and held[i] = 1 if it is
     at most critical_stress [Pa]. Deeper bed particles and those without water neighbours get
     flow_stress 0 and the strain-rate form, held = mc_unclamped_above_cap; the other particles
     flow_stress 0 and held 0."""

@@ -51,7 +51,8 @@ import math
 
 from numba import njit, prange
 
-from .kernel import wendland_c2, wendland_c2_dw_over_r
+from .forces import pair_kernel
+from .kernel import wendland_c2
 from .neighbours import pair_offset
 
 ANTI_CLUMPING_WEIGHT = 0.2      # R of Lind et al. (2012), Eq. 15, with exponent 4
@@ -61,8 +62,8 @@ MAX_SHIFT_IN_DX = 0.1           # the largest shift of one step, in dx
 
 @njit(parallel=True, cache=True)
 def shift_particles(ids, x, z, u, w, phase, neighbours, count, moving_count, h, x_min,
-                    period_x, dx,
-                    diffusion, dudx, dudz, dwdx, dwdz, correct_velocity, work, surface):
+                    period_x, dx, diffusion, dudx, dudz, dwdx, dwdz, correct_velocity, work,
+                    surface):
     """Shift the particles ``ids`` (unsigned) by -diffusion grad C [m], diffusion = A h U dt
     [m^2], capped and restricted near the free surface as the module says; with
     correct_velocity, carry u, w along with the velocity gradient.
@@ -87,16 +88,14 @@ def shift_particles(ids, x, z, u, w, phase, neighbours, count, moving_count, h, 
         beside_boundary = False
         for k in range(count[i]):
             j = neighbours[i, k]
-            rx, rz = pair_offset(x, z, i, j, period_x)
-            r = math.sqrt(rx * rx + rz * rz)
-            f = wendland_c2_dw_over_r(r, h) * volume
+            _, _, _, r, _, grad_x, grad_z = pair_kernel(x, z, i, j, period_x, h)
             wij = wendland_c2(r, h)
             ratio = wij / w_dx
-            weight = 1.0 + ANTI_CLUMPING_WEIGHT * ratio * ratio * ratio * ratio
-            gx += weight * f * rx
-            gz += weight * f * rz
-            plain_x += f * rx
-            plain_z += f * rz
+            weight = volume * (1.0 + ANTI_CLUMPING_WEIGHT * ratio * ratio * ratio * ratio)
+            gx += weight * grad_x
+            gz += weight * grad_z
+            plain_x += volume * grad_x
+            plain_z += volume * grad_z
             kernel_sum += volume * wij
             # wall neighbours come last in the row
             if wij > 0.0 and (k >= moving_count[i] or phase[j] != phase[i]):
