@@ -17,6 +17,10 @@ rho g h S = 2.91 Pa):
 - rigid_shifting, sand_immobile_harmonic_shifting: rigid and sand_immobile_harmonic with the
   water's particle shifting (numerics.particle_shifting = 4; sph/shifting.py);
   rigid_shifting_1 with a coefficient of 1.
+- rigid_wall_function: rigid with the rough-wall momentum wall function, k_s = 4.5 mm
+  (numerics.wall_roughness; sph/wall_function.py); sand_immobile_bed_function:
+  sand_immobile_harmonic with the same law at the water-sand interface
+  (numerics.bed_roughness).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -50,7 +54,9 @@ DEPTH, LENGTH, C_MU = 0.1, 0.4, 0.09
 SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml",
           "sand_immobile_harmonic": "channel_sand_bed.yaml",
           "rigid_shifting": "channel_rigid.yaml", "rigid_shifting_1": "channel_rigid.yaml",
-          "sand_immobile_harmonic_shifting": "channel_sand_bed.yaml"}
+          "sand_immobile_harmonic_shifting": "channel_sand_bed.yaml",
+          "rigid_wall_function": "channel_rigid.yaml",
+          "sand_immobile_bed_function": "channel_sand_bed.yaml"}
 # immobile: a cohesion far above any stress, held by the strain-rate freezing test (the
 # Shields test would release the surface layer whatever the cohesion)
 IMMOBILE = ["materials.sand.cohesion=100000.0", "materials.sand.freeze_flow_test=strain_rate"]
@@ -60,7 +66,10 @@ CASE_SETTINGS = {"rigid": [],
                  "rigid_shifting": ["numerics.particle_shifting=4"],
                  "rigid_shifting_1": ["numerics.particle_shifting=1"],
                  "sand_immobile_harmonic_shifting": IMMOBILE + [
-                     "numerics.interface_viscosity=harmonic", "numerics.particle_shifting=4"]}
+                     "numerics.interface_viscosity=harmonic", "numerics.particle_shifting=4"],
+                 "rigid_wall_function": [f"numerics.wall_roughness={K_S}"],
+                 "sand_immobile_bed_function": IMMOBILE + [
+                     "numerics.interface_viscosity=harmonic", f"numerics.bed_roughness={K_S}"]}
 
 
 def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> list:
@@ -154,6 +163,9 @@ def main(argv=None):
             run_case(SCENES[case], run,
                      flow_settings(args.theta, args.dx, args.end_time, 1.0) + CASE_SETTINGS[case],
                      water_block=0 if SCENES[case] == "channel_rigid.yaml" else 1)
+        if not (run / "particles.h5").exists():     # the run stopped: nothing to measure
+            rows.append({"case": case, "theta": args.theta, "status": "not measured"})
+            continue
         row, zh, uu = measure(run, slope, args.dx, args.window,
                               SCENES[case] != "channel_rigid.yaml")
         rows.append({"case": case, "theta": args.theta, **row})

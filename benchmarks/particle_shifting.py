@@ -1,15 +1,21 @@
 """Particle shifting on a flow with a known answer: the dam break, with and without.
 
-    python benchmarks/particle_shifting.py [--coefficients 0 4] [--out results/verification/particle_shifting]
+    python benchmarks/particle_shifting.py [--coefficients 0 4] [--velocity taylor none]
+        [--realisations 1] [--out results/verification/particle_shifting]
 
 Runs config/scenes/dam_break.yaml (a/dx = 40, to t = 0.24 s, as the default suite's test) once
-per shifting coefficient A (``numerics.particle_shifting``; 0 is the paper's scheme) and
-measures the surge front against the independent interFoam front (slip walls, a/40, RMS over
+per shifting coefficient A (``numerics.particle_shifting``; 0 is the paper's scheme) and, for
+A > 0, per velocity rule (``numerics.shifting_velocity``), and measures the surge front against the independent interFoam front (slip walls, a/40, RMS over
 T = 0.5-2.5; the default suite's bound is 3 %), against Martin & Moyce (1952) and Koshizuka &
 Oka (1996) (RMS and largest error over T <= 2.5) and the residual height against Martin &
-Moyce for tau <= 1.5. Writes OUT.csv (one row per coefficient) and OUT.png (the fronts).
+Moyce for tau <= 1.5. With ``--realisations N`` each case runs N times, the k-th with the
+sound speed's velocity scale times 1 + k 1e-9: a change at round-off level that gives the
+case another realisation, so that a difference between cases can be told from round-off.
+Writes OUT.csv (one row per run), OUT_summary.csv (median, smallest and largest value of
+each measure over a case's realisations) and OUT.png (the fronts).
 """
 import argparse
+import itertools
 from pathlib import Path
 
 import matplotlib
@@ -24,6 +30,7 @@ from scoursph.scene import load_scene
 
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE = REPO / "data/reference"
+SCENE = REPO / "config/scenes/dam_break.yaml"
 COLUMN_WIDTH = 0.1   # a [m], config/scenes/dam_break.yaml
 
 
@@ -57,25 +64,40 @@ def measure(series: pd.DataFrame) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--coefficients", type=float, nargs="+", default=[0.0, 4.0])
+    parser.add_argument("--velocity", nargs="+", default=["taylor", "none"],
+                        choices=["taylor", "none"])
+    parser.add_argument("--realisations", type=int, default=1)
     parser.add_argument("--out", default=str(REPO / "results/verification/particle_shifting"))
     args = parser.parse_args()
     out = Path(args.out)
     rows, fronts = [], {}
-    for a in args.coefficients:
-        run = out.parent / "particle_shifting_runs" / f"dam_break_A{a:g}"
-        scene = load_scene(REPO / "config/scenes/dam_break.yaml",
-                           ["output.end_time=0.24", "output.interval=0.005",
-                            f"numerics.particle_shifting={a}"])
+    scale = load_scene(SCENE, []).config["sound_speed"]["velocity_scale"]   # [m/s]
+    cases = [(a, v) for a in args.coefficients for v in (args.velocity if a > 0 else ["-"])]
+    for (a, velocity), k in itertools.product(cases, range(args.realisations)):
+        label = f"A{a:g}" if a == 0 else f"A{a:g}_{velocity}"
+        run = out.parent / "particle_shifting_runs" / f"dam_break_{label}_r{k}"
+        overrides = ["output.end_time=0.24", "output.interval=0.005",
+                     f"numerics.particle_shifting={a}",
+                     f"sound_speed.velocity_scale={scale * (1.0 + k * 1e-9)!r}"]
+        if a > 0:
+            overrides.append(f"numerics.shifting_velocity={velocity}")
+        scene = load_scene(SCENE, overrides)
         summary = run_scene(scene, run, progress=False)
         series = dam_break_series(run, COLUMN_WIDTH)
-        fronts[a] = series
-        rows.append({"coefficient_A": a, "status": summary.status, **measure(series)})
+        if k == 0:
+            fronts[label] = series
+        rows.append({"coefficient_A": a, "shifting_velocity": velocity, "realisation": k,
+                     "status": summary.status, **measure(series)})
     table = pd.DataFrame(rows)
     out.parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(out.with_suffix(".csv"), index=False)
+    measures = [c for c in table.columns if c.endswith(("_rms", "_max"))]
+    spread = table.groupby(["coefficient_A", "shifting_velocity"])[measures].agg(
+        ["median", "min", "max"])
+    spread.to_csv(out.with_name(out.name + "_summary.csv"))
     fig, ax = plt.subplots(figsize=(6, 4))
-    for a, series in fronts.items():
-        ax.plot(series["T"], series["Z"], label=f"scoursph, shifting A = {a:g}")
+    for label, series in fronts.items():
+        ax.plot(series["T"], series["Z"], label=f"scoursph, shifting {label}")
     foam = reference("interfoam_dam_break_front.csv")
     ax.plot(foam["T"], foam["Z_slip_a40"], "k--", label="interFoam, slip walls, a/40")
     data = reference("martin_moyce_1952_surge_front_table2.csv")
@@ -87,6 +109,7 @@ def main() -> None:
     fig.tight_layout()
     fig.savefig(out.with_suffix(".png"), dpi=120)
     print(table.to_string(index=False))
+    print(spread.T.to_string())
 
 
 if __name__ == "__main__":

@@ -61,13 +61,44 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     # M = I and grad v = 0, eps = 1e-12 (no production, no dissipation to speak of)
     volume = np.full(n, dx * dx)
     turbulence = (k, np.full(n, 1e-12), kind, 0, zeros, zeros, zeros, zeros, 0.09, 1.0, 1.3,
-                  1.44, 1.92, False, dx, dk, deps, np.zeros(n))
+                  1.44, 1.92, False, dx, dk, deps, np.zeros(n), np.zeros(n))
     force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zeros, zeros, zeros, zeros, zeros, zeros,
                 np.full(n, 1000.0), zeros, 1000.0 * volume, volume, zeros, zeros,
                 np.full(n, 1000.0), np.full(n, nu), nb, cnt, moving, h, length, ones, zeros,
                 zeros, ones, 1.0, True, 0.0, 0.0, 0.0, 20.0, 0.0, (kind, 1.0, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zeros,
-                zeros, *(np.zeros(n) for _ in range(5)), turbulence)
+                zeros, zeros, zeros, 0.0, *(np.zeros(n) for _ in range(5)), turbulence)
     interior = (z > 3 * dx) & (z < 9 * dx)       # full kernel support in z
     expected = -nu * (2 * np.pi / length) ** 2 * (k - 1.0)
     peak = nu * (2 * np.pi / length) ** 2 * 0.5
     assert np.abs(dk[interior] - expected[interior]).max() < 0.03 * peak
+
+
+@pytest.mark.parametrize("roughness", [0.0, 0.0045])
+def test_the_force_sweep_gives_every_row_its_production(roughness):
+    # a plug flow over the no-slip wall of config/scenes/channel_rigid.yaml with uniform k and
+    # eps: the diffusion sums vanish, so Dk/Dt = nu_t S^2 - eps in every water particle, the
+    # rows beside the wall (whose shear is the largest) included, to round-off (1e-12 of the
+    # largest rate), with and without the rough-wall function. (One build of the sweep that
+    # loaded the wall function's array once per particle instead of once per wall pair gave
+    # Dk/Dt = -eps, no production, to exactly the particles with wall neighbours.)
+    from scoursph.scene import load_scene
+    from scoursph.scene.initial import initial_columns
+    from scoursph.sph.model import Model, state_from_columns
+    from scoursph.sph.state import KIND_FLUID
+    scene = load_scene("config/scenes/channel_rigid.yaml",
+                       [f"numerics.wall_roughness={roughness}"])
+    s = state_from_columns(initial_columns(scene))
+    model = Model(scene, s.capacity)
+    model.initialise(s)
+    model.evaluate(s)
+    fluid = s.live("kind") == KIND_FLUID
+    dudx, dudz, dwdx, dwdz = (s.live(name)[fluid] for name in ("dudx", "dudz", "dwdx", "dwdz"))
+    k, eps = s.live("k")[fluid], s.live("eps")[fluid]
+    strain2 = 2 * dudx**2 + 2 * dwdz**2 + (dudz + dwdx) ** 2
+    # where the wall function acts, the log law's shear u*/(kappa y) is the production's
+    log_law_shear = model.log_law_shear[:s.n][fluid]
+    assert (np.count_nonzero(log_law_shear) > 0) == (roughness > 0)
+    strain2 = np.where(log_law_shear > 0, log_law_shear**2, strain2)
+    expected = 0.09 * k**2 / eps * strain2 - eps
+    assert np.abs(expected).max() > 1.0                     # the wall rows' production
+    assert np.abs(s.live("dk")[fluid] - expected).max() < 1e-12 * np.abs(expected).max()

@@ -20,8 +20,14 @@ def free_blob(height: float, viscosity: float, numerics: dict | None = None):
     })
 
 
-def test_pair_forces_conserve_momentum():
-    scene = free_blob(0.2, 0.0)
+@pytest.mark.parametrize("numerics", [None, {"particle_shifting": 4.0,
+                                               "shifting_velocity": "none"}],
+                         ids=["paper", "shifting_keeps_velocity"])
+def test_pair_forces_conserve_momentum(numerics):
+    # with particle shifting that keeps each particle's velocity, the step still conserves
+    # momentum to round-off (the Taylor correction, shifting_velocity = taylor, does not:
+    # 1.5e-4 of sum m |v| here, docs/verification.md)
+    scene = free_blob(0.2, 0.0, numerics)
     s = state_from_columns(initial_columns(scene))
     rng = np.random.default_rng(3)
     n = s.n

@@ -239,6 +239,12 @@ def _check_consistency(config: dict) -> None:
             raise SceneError(f"'materials.{name}.pore_water_level' needs "
                              f"'materials.{name}.yield_pressure' = 'effective' (it is "
                              f"{material['yield_pressure']!r}, which has no pore pressure)")
+    numerics = config.get("numerics", {})
+    if numerics.get("wall_roughness", 0.0) > 0.0 and numerics.get("wall_slip",
+                                                                  "no_slip") != "no_slip":
+        raise SceneError(f"'numerics.wall_roughness' = {numerics['wall_roughness']} needs "
+                         f"'numerics.wall_slip' = 'no_slip' (it is {numerics['wall_slip']!r}): "
+                         f"the wall function gives a no-slip wall its stress")
     if config["output"]["interval"] > config["output"]["end_time"]:
         raise SceneError("'output.interval' must not exceed 'output.end_time'")
     if d.get("periodic_x", False):

@@ -177,6 +177,24 @@ SCENE_SCHEMA = {
                                    "of each step (not in the paper; 0 = off, the paper's "
                                    "scheme; Sun et al. 2017 use 4); measured in "
                                    "docs/verification.md; sph/shifting.py"},
+                "shifting_velocity": {
+                    "enum": ["taylor", "none"],
+                    "description": "what a shift does to the velocity: carried to the new "
+                                   "position by the velocity gradient, v += (dr . grad) v "
+                                   "(taylor, Lind et al. 2012; momentum to first order), or "
+                                   "kept (none: momentum exact); sph/shifting.py"},
+                "wall_roughness": {
+                    "type": "number", "minimum": 0, "maximum": 0.1,
+                    "description": "Nikuradse roughness k_s [m] of the no-slip walls' "
+                                   "momentum wall function, tau_w = rho (kappa u / ln(30 y / "
+                                   "k_s))^2 (not in the paper; 0 = off, the paper's no-slip "
+                                   "pair term); sph/wall_function.py"},
+                "bed_roughness": {
+                    "type": "number", "minimum": 0, "maximum": 0.1,
+                    "description": "Nikuradse roughness k_s [m] of the water-sediment "
+                                   "interface's momentum wall function (not in the paper; 0 = "
+                                   "off, the pair viscosity of numerics.interface_viscosity); "
+                                   "sph/wall_function.py"},
                 "density_diffusion": {"type": "number", "minimum": 0, "maximum": 1},
                 "density_diffusion_interface": {
                     "enum": ["same_phase", "pair_mean", "own_reference"],
@@ -339,6 +357,9 @@ NUMERICS_DEFAULTS = {
     "courant": 0.25,
     "xsph": 0.01,
     "particle_shifting": 0.0,
+    "shifting_velocity": "taylor",
+    "wall_roughness": 0.0,
+    "bed_roughness": 0.0,
     "density_diffusion": 0.1,
     "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",

@@ -140,7 +140,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
                 interface, alpha, xsph_coef, contact_radius, contact_coef, wall_nx, wall_nz,
-                ax, az, drho, xsph_u, xsph_w, turbulence):
+                wall_extra_nu, bed_nu, bed_weight, ax, az, drho, xsph_u, xsph_w, turbulence):
     """Rates of change of the non-wall particles ``moving_ids`` (paper's method), and with
     ``turbulence`` those of k and epsilon (Eq. 2).
 
@@ -164,7 +164,12 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     in the momentum and the k-epsilon diffusion, module docstring; alpha: Monaghan artificial
     viscosity (0 in the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and
     contact_coef = D [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
-    where the wall particle has one and along x_i - x_j where it is zero. Writes a [m/s^2],
+    where the wall particle has one and along x_i - x_j where it is zero; wall_extra_nu
+    [m^2/s] is added to nu_i + nu_j in each pair of particle i with a wall (the rough-wall
+    function of ``wall_function``; zeros without it); with bed_weight = 1 a pair of two phases
+    takes bed_nu_i + bed_nu_j as its viscosity (the bed function of ``wall_function``: one of
+    the two is the water particle's value, the other 0), with bed_weight = 0 the pair
+    viscosity above. Writes a [m/s^2],
     D rho/Dt [kg/m^3/s] and the XSPH velocity correction [m/s]. volume, p_over_rho2,
     and density_excess are precomputed per particle (``pair_inputs``).
 
@@ -179,7 +184,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
 
     turbulence: None, or the tuple of ``turbulence.KEpsilonTurbulence.force_terms`` (k, eps,
     kind, fluid kind, the velocity gradient, the constants of Eq. 2, the wall function's
-    switch and dx, and the outputs dk, deps, wall_y). Numba compiles one version per argument
+    switch and dx, the outputs dk, deps, wall_y, and the log-law shear of the momentum wall
+    function, ``wall_function``, 0 where it does not act). Numba compiles one version per argument
     type and drops the ``turbulence is not None`` branches from the version for None, so a
     scene without turbulence runs the force sweep alone. With it, the diffusion and Shepard
     sums of Eq. 2 reuse this loop's kernel, renormalized gradient and 1 / (r^2 + 0.01 h^2)
@@ -195,7 +201,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     monaghan_weight = 1.0 - colagrossi_weight
     if turbulence is not None:
         (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
-         c_eps2, wall_function, dx_lattice, dk, deps, wall_y) = turbulence
+         c_eps2, wall_function, dx_lattice, dk, deps, wall_y, log_law_shear) = turbulence
         w0 = wendland_c2(0.0, h)
     for part in prange(parts.size - 1):
         for t in range(parts[part], parts[part + 1]):
@@ -245,6 +251,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
                 cross_phase = 0.0 if phase[j] == phase_i else 1.0
                 nu_sum = pair_viscosity_sum(nu_i, nu[j], harmonic_weight * cross_phase)
+                nu_sum += cross_phase * bed_weight * (bed_nu[i] + bed_nu[j] - nu_sum)
                 laplacian = laplacian_weight * viscous_coefficient(
                     mass_j, inv_rho_mean, nu_sum, a11, a12, a21, a22,
                     m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
@@ -300,7 +307,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 contact_z = has_normal * along * n_z + (1.0 - has_normal) * dz
                 # viscous Laplacian against the wall's ghost velocity (no-slip or free-slip)
                 laplacian = laplacian_weight * viscous_coefficient(
-                    mass_j, inv_rho_mean, nu_i + nu[j], a11, a12, a21, a22,
+                    mass_j, inv_rho_mean, nu_i + nu[j] + wall_extra_nu[i], a11, a12, a21, a22,
                     m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
                 acc_x += laplacian * (u_i - u_grad[j]) - pressure * gx + push * contact_x
                 acc_z += laplacian * (w_i - w_grad[j]) - pressure * gz + push * contact_z
@@ -313,7 +320,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 if kind[i] == fluid_kind:
                     dk[i], deps[i] = turbulence_rates(
                         k_i, eps_i, dudx[i], dudz[i], dwdx[i], dwdz[i], diffusion_k, diffusion_eps,
-                        eps_sum / shepard, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2)
+                        eps_sum / shepard, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2,
+                        log_law_shear[i])
                     wall_y[i] = (wall_distance(i, x, z, neighbours, moving_count, count, period_x,
                                                h, dx_lattice) if wall_function else 1.0e300)
                 else:

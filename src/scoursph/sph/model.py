@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from . import eos, forces, integrator, shifting, timestep, walls
+from . import eos, forces, integrator, shifting, timestep, wall_function, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
 from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
                          allocate_neighbour_table,
@@ -119,6 +119,14 @@ class Model:
         self.p_over_rho2 = np.zeros(capacity)
         self.density_excess = np.zeros(capacity)
         self.fluid_flag = np.zeros(capacity)
+        # the rough-wall function (``wall_function``): what it adds to a wall pair's viscosity
+        self.wall_roughness = self.numerics["wall_roughness"]     # k_s [m], 0 = off
+        self.wall_extra_nu = np.zeros(capacity)
+        self.bed_roughness = self.numerics["bed_roughness"]       # k_s [m], 0 = off
+        self.bed_nu = np.zeros(capacity)
+        self.log_law_shear = np.zeros(capacity)    # u*/(kappa y) of both [1/s], 0 elsewhere
+        if self.wall_roughness > 0.0 or self.bed_roughness > 0.0:
+            self.wall_share = wall_function.pair_term_share(scene.dx, self.h)
         self.slip_sign = -1.0 if self.numerics["wall_slip"] == "no_slip" else 1.0
         self.diffusion_coef = self.numerics["density_diffusion"] * self.h * self.sound_speed
         self.interface_weights = forces.INTERFACE_WEIGHTS[self.numerics["density_diffusion_interface"]]
@@ -143,6 +151,9 @@ class Model:
         self.needs_geometry = (renormalize or self.stress_divergence
                                or any(getattr(c, "needs_velocity_gradient", False)
                                       for c in self.components))
+        # the Taylor correction of a shift needs the velocity gradient of the geometry sweep
+        self.shift_velocity = (self.numerics["shifting_velocity"] == "taylor"
+                               and self.needs_geometry)
         self.geometry_terms = self._single_hook("geometry_terms")
         self.force_terms = self._single_hook("force_terms")
         self.resting_mask = self._single_hook("resting_mask")
@@ -288,6 +299,19 @@ class Model:
         components' force terms (``with_terms`` as in ``sweep_geometry``)."""
         n = s.n
         terms = self.force_terms(self, s) if with_terms and self.force_terms else None
+        if self.wall_roughness > 0.0:
+            wall_function.wall_function_viscosity(
+                self.moving_ids, s.x, s.z, s.u, s.w, s.nu, s.phase, PHASE_WATER,
+                self.neighbours, self.count, self.moving_count, self.period_x, self.h,
+                self.dx, s.wall_nx, s.wall_nz, self.wall_roughness, self.wall_share,
+                self.wall_extra_nu, self.log_law_shear)
+        if self.bed_roughness > 0.0:
+            if self.wall_roughness == 0.0:
+                self.log_law_shear[:] = 0.0
+            wall_function.bed_function_viscosity(
+                self.moving_ids, s.x, s.z, s.u, s.w, s.rho_ref, s.phase, PHASE_WATER,
+                self.neighbours, self.moving_count, self.period_x, self.h, self.dx,
+                self.bed_roughness, self.wall_share, self.bed_nu, self.log_law_shear)
         forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad,
                            s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p, s.mass, self.volume,
                            self.p_over_rho2, self.density_excess, s.rho_ref, s.nu,
@@ -299,6 +323,7 @@ class Model:
                             self.harmonic_weight),
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
                            self.contact_radius, self.contact_coef, s.wall_nx, s.wall_nz,
+                           self.wall_extra_nu, self.bed_nu, float(self.bed_roughness > 0.0),
                            s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, terms)
         if self.stress_divergence:
             forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
@@ -387,7 +412,7 @@ class Model:
         shifting.shift_particles(ids, s.x, s.z, s.u, s.w, s.phase, self.neighbours,
                                  self.count, self.moving_count, self.h, self.grid.x_min,
                                  self.period_x, self.dx, diffusion, s.dudx, s.dudz, s.dwdx,
-                                 s.dwdz, self.needs_geometry, self.shifting_work,
+                                 s.dwdz, self.shift_velocity, self.shifting_work,
                                  self.surface_flags)
 
     def _advance(self, s: ParticleState, fraction_dt: float) -> None:

@@ -17,8 +17,10 @@ the number density times the lattice volume dx^2, not sum_j (m_j / rho_j) W_ij, 
 measures the particles' spacing alone (the sand's m / rho differs from the water's by its
 compression, 3-4 % in the periodic channel, whose sand equation of state is soft). The
 velocity is carried to the new position to first order, v_i += (delta r_i . grad) v_i, with
-the renormalized velocity gradient of the step's last evaluation (Lind et al. Eq. 16). Mass
-is untouched; momentum is conserved only to that first order.
+the renormalized velocity gradient of the step's last evaluation (Lind et al. Eq. 16;
+numerics.shifting_velocity = taylor), or kept (none, as DualSPHysics's shifting does). Mass
+is untouched; momentum is conserved to round-off when the velocity is kept, and only to
+first order by the Taylor correction.
 
 Where it does not shift, and why (each measured):
 - **Free surface.** grad C points into the fluid and would push the surface out. A particle

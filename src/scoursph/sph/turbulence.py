@@ -81,13 +81,24 @@ def diffusion_weight(volume_j, nu_sum, dx, dz, cgx, cgz, inv_r2):
     return volume_j * nu_sum * (dx * cgx + dz * cgz) * inv_r2
 
 
-@njit(inline="always", cache=True)
+# not inline="always": numba 0.68's IR inliner dropped the production of exactly the
+# particles with wall neighbours in two builds of ``forces.force_sweep`` that differed from
+# a correct one only in where a wall-pair array was read (Dk/Dt = -eps there; the same code
+# with NUMBA_DISABLE_JIT was right); LLVM still inlines the call
+# (tests/unit/test_turbulence.py::test_the_force_sweep_gives_every_row_its_production)
+@njit(cache=True)
 def turbulence_rates(k_i, eps_i, dudx, dudz, dwdx, dwdz, diffusion_k, diffusion_eps,
-                     smoothed_eps, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2):
+                     smoothed_eps, c_mu, sigma_k, sigma_eps, c_eps1, c_eps2, log_law_shear):
     """Dk/Dt [m^2/s^3] and Deps/Dt [m^2/s^4] of Eq. 2 for one particle, from its velocity
     gradient [1/s], the sums of ``diffusion_weight`` times (k_i - k_j) and (eps_i - eps_j)
-    over its moving neighbours, and the Shepard average <eps> [m^2/s^3]."""
+    over its moving neighbours, and the Shepard average <eps> [m^2/s^3]. Where the momentum
+    wall function acts (``wall_function``), log_law_shear = u*/(kappa y) [1/s] > 0 takes the
+    place of the strain rate in the production (Launder & Spalding 1974: the velocity
+    gradient beside the wall is the log law's, not the SPH gradient against the ghost
+    velocity, which at dx = 12.5 mm gave the first row 2.8 times the equilibrium k)."""
     strain2 = (2.0 * dudx * dudx + 2.0 * dwdz * dwdz + (dudz + dwdx) * (dudz + dwdx))
+    if log_law_shear > 0.0:
+        strain2 = log_law_shear * log_law_shear
     nu_t = c_mu * k_i * k_i / eps_i
     production = nu_t * strain2
     dk = production + diffusion_k / sigma_k - eps_i
@@ -163,7 +174,8 @@ class KEpsilonTurbulence:
         c = self.c
         return (s.k, s.eps, s.kind, KIND_FLUID, s.dudx, s.dudz, s.dwdx, s.dwdz, c["c_mu"],
                 c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
-                bool(c["wall_function"]), self.dx, s.dk, s.deps, s.wall_y)
+                bool(c["wall_function"]), self.dx, s.dk, s.deps, s.wall_y,
+                model.log_law_shear)
 
     def save_step_start(self, model, s):
         n = s.n
