@@ -50,6 +50,9 @@ VARIANTS = {
     "harmonic_shields_shifting": ["numerics.interface_viscosity=harmonic",
                                   "materials.sand.freeze_flow_test=shields",
                                   "numerics.particle_shifting=4"],
+    # the defaults with the bed's log-law wall function, k_s = 2.5 d50 (sph/wall_function.py)
+    "bed_log_law": ["numerics.interface_viscosity=harmonic",
+                    "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045"],
 }
 
 

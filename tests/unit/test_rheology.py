@@ -197,15 +197,18 @@ def test_freezing_rule():
     assert list(frozen) == [1, 0, 0, 0, 0, 1] and held == 2
 
 
+@pytest.mark.parametrize("log_law", [False, True], ids=["k_and_strain", "bed_log_law"])
 @pytest.mark.parametrize("stress_over_critical", [0.9, 1.1])
-def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_over_critical):
+def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_over_critical,
+                                                                       log_law):
     # freeze_flow_test: shields. A uniform water field over a flat bed: in the surface layer
     # (the top sand row, depth dx/2 < dx) the kernel mean of rho_w (c_mu^1/2 k + nu_w ||s||)
     # over the water neighbours is that value to round-off, and it holds the row iff it is
     # at most tau_c = 0.047 (2650 - 1000) 9.81 0.0018 = 1.369 Pa; the second row (depth
     # 1.5 dx), though water lies within 2h of it, and the rows below carry no flow stress and
     # take the strain-rate form (here a made-up pattern of it); the sediment's own k and ||s||
-    # (set large here) do not enter.
+    # (set large here) do not enter. With the bed's wall function (log_law) the stress is
+    # the kernel mean of rho_w u*^2 instead, and k and ||s|| (then set to garbage) do not enter.
     dx, h = 0.01, 0.015
     x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
     n = len(x)
@@ -215,6 +218,10 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     water_k = (stress_over_critical * critical / 1000.0 - nu_w * rate) / sqrt_c_mu
     k = np.where(phase == 1, 100.0, water_k)
     strain_rate = np.where(phase == 1, 1.0e3, rate)
+    friction_velocity2 = np.zeros(n)
+    if log_law:
+        friction_velocity2 = np.where(phase == 1, 50.0, stress_over_critical * critical / 1000.0)
+        k, strain_rate = 3.0 * k + 1.0, 7.0 * strain_rate
     conc = phase.astype(float)
     bed_surface = 0.5 * 24 * dx
     depth = np.maximum(bed_surface - z, 0.0)
@@ -222,8 +229,8 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     stress, held = np.full(n, -1.0), np.full(n, 7, dtype=np.int8)
     rheology.held_by_water_stress(n, x, z, np.zeros(n, np.int8), 0, phase, 1, conc, C2, depth,
                                   dx, np.full(n, 1.0), rho_ref, k, strain_rate, nb, cnt, 0.0, h,
-                                  1000.0, nu_w, sqrt_c_mu, critical, strain_rate_form, stress,
-                                  held)
+                                  1000.0, nu_w, sqrt_c_mu, friction_velocity2, float(log_law),
+                                  critical, strain_rate_form, stress, held)
     surface = (phase == 1) & (depth < dx)
     below = (phase == 1) & ~surface
     assert surface.sum() == 24 and below.sum() == 24 * 11

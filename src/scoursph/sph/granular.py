@@ -152,7 +152,8 @@ class GranularPhase:
                 self.freeze_above, self.surface_depth, self.surface_layer, s.mass, s.rho,
                 s.k, s.strain_rate, model.neighbours,
                 model.moving_count, model.period_x, model.h, self.rho_water,
-                self.water_viscosity, self.sqrt_c_mu, self.critical_stress, self.mc_capped,
+                self.water_viscosity, self.sqrt_c_mu, model.bed_friction_velocity2,
+                float(model.bed_roughness > 0.0), self.critical_stress, self.mc_capped,
                 self.flow_stress, self.held_by_stress)
             held_by_flow = self.held_by_stress
         self.frozen_count = rheology.freeze_unyielded(

@@ -124,6 +124,7 @@ class Model:
         self.wall_extra_nu = np.zeros(capacity)
         self.bed_roughness = self.numerics["bed_roughness"]       # k_s [m], 0 = off
         self.bed_nu = np.zeros(capacity)
+        self.bed_friction_velocity2 = np.zeros(capacity)    # u*^2 of the bed's log law [m^2/s^2]
         self.log_law_shear = np.zeros(capacity)    # u*/(kappa y) of both [1/s], 0 elsewhere
         if self.wall_roughness > 0.0 or self.bed_roughness > 0.0:
             self.wall_share = wall_function.pair_term_share(scene.dx, self.h)
@@ -311,7 +312,8 @@ class Model:
             wall_function.bed_function_viscosity(
                 self.moving_ids, s.x, s.z, s.u, s.w, s.rho_ref, s.phase, PHASE_WATER,
                 self.neighbours, self.moving_count, self.period_x, self.h, self.dx,
-                self.bed_roughness, self.wall_share, self.bed_nu, self.log_law_shear)
+                self.bed_roughness, self.wall_share, self.bed_nu, self.log_law_shear,
+                self.bed_friction_velocity2)
         forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad,
                            s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p, s.mass, self.volume,
                            self.p_over_rho2, self.density_excess, s.rho_ref, s.nu,

@@ -119,13 +119,16 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
 def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
                          depth, surface_layer, mass, rho, k, strain_rate, neighbours,
                          moving_count, period_x, h, rho_water, nu_water, sqrt_c_mu,
-                         critical_stress, mc_unclamped_above_cap, flow_stress, held):
+                         friction_velocity2, log_law_weight, critical_stress,
+                         mc_unclamped_above_cap, flow_stress, held):
     """The flow half of ``freeze_flow_test: shields`` (module docstring) for the bed particles
     (sediment, c > c_bed). In the surface layer (depth below the bed surface under
     surface_layer; the depth in m, or the bed-depth rule's skeleton pressure, proportional to
     it, with surface_layer in Pa): flow_stress[i] = sum_j V_j W_ij tau_j / sum_j V_j W_ij over
-    the water neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa], and held[i] = 1 if it is
-    at most critical_stress [Pa]. Deeper bed particles and those without water neighbours get
+    the water neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa] (log_law_weight
+    = 0), or tau_j = rho_w u*_j^2 with friction_velocity2 = u*^2 of the bed's momentum wall
+    function (log_law_weight = 1, ``wall_function.bed_function_viscosity``), and held[i] = 1
+    if it is at most critical_stress [Pa]. Deeper bed particles and those without water neighbours get
     flow_stress 0 and the strain-rate form, held = mc_unclamped_above_cap; the other particles
     flow_stress 0 and held 0."""
     for i in prange(n):
@@ -143,7 +146,9 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
                 continue
             dx, dz = pair_offset(x, z, i, j, period_x)
             weight = mass[j] / rho[j] * wendland_c2((dx * dx + dz * dz) ** 0.5, h)
-            weighted += weight * rho_water * (sqrt_c_mu * k[j] + nu_water * strain_rate[j])
+            turbulent = sqrt_c_mu * k[j] + nu_water * strain_rate[j]
+            weighted += weight * rho_water * (
+                turbulent + log_law_weight * (friction_velocity2[j] - turbulent))
             weights += weight
         if weights > 0.0:
             flow_stress[i] = weighted / weights

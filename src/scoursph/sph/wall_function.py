@@ -136,18 +136,21 @@ def wall_function_viscosity(ids, x, z, u, w, nu, phase, water_phase, neighbours,
 @njit(parallel=True, cache=True)
 def bed_function_viscosity(ids, x, z, u, w, rho_ref, phase, water_phase, neighbours,
                            moving_count, period_x, h, dx_lattice, roughness, share, bed_nu,
-                           log_law_shear):
+                           log_law_shear, friction_velocity2):
     """bed_nu[i] [m^2/s], the pair viscosity of every pair of water particle i with a
     sediment particle (module docstring): (kappa / ln(30 y / k_s))^2 |v_i - v_s| / (f Gamma)
     for the water particles of ``ids`` within 2h of a sediment particle, 0 for every other
     particle of ``ids``; log_law_shear[i] = u*/(kappa y) [1/s] for the same particles where
     it exceeds the wall's (the k-epsilon production there; call it after
-    ``wall_function_viscosity``, or with log_law_shear zeroed). roughness = k_s [m], share =
-    Gamma [1/m]."""
+    ``wall_function_viscosity``, or with log_law_shear zeroed); friction_velocity2[i] = u*^2
+    [m^2/s^2] of the log law for the same particles, 0 for the others (the stress rho_w u*^2
+    that the Shields test of the freezing rule reads, ``rheology.held_by_water_stress``).
+    roughness = k_s [m], share = Gamma [1/m]."""
     support = 2.0 * h
     for a in prange(ids.size):
         i = ids[a]
         bed_nu[i] = 0.0
+        friction_velocity2[i] = 0.0
         if phase[i] != water_phase:
             continue
         nearest, nearest_j = nearest_neighbour(i, x, z, neighbours, 0, moving_count[i], phase,
@@ -159,3 +162,4 @@ def bed_function_viscosity(ids, x, z, u, w, rho_ref, phase, water_phase, neighbo
         density_factor = 2.0 * rho_ref[nearest_j] / (rho_ref[i] + rho_ref[nearest_j])
         bed_nu[i] = coefficient * coefficient * relative / (density_factor * share)
         log_law_shear[i] = max(log_law_shear[i], coefficient * relative / (KARMAN * y))
+        friction_velocity2[i] = (coefficient * relative) ** 2
