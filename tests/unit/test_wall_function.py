@@ -71,3 +71,29 @@ def test_without_roughness_the_wall_term_is_the_papers():
 def test_a_free_slip_wall_with_roughness_is_a_scene_error():
     with pytest.raises(SceneError, match="wall_slip"):
         channel({"wall_roughness": ROUGHNESS, "wall_slip": "free_slip"})
+
+
+def test_the_sand_takes_the_stress_the_water_loses():
+    # config/scenes/channel_sand_bed.yaml without gravity (no pressure), the sand at rest and
+    # the water on the log-law profile above its surface z = 0, the bed function on: the net
+    # x-force per unit length on the water is -rho_w u*^2 within 2 % (the renormalization, as
+    # for the wall), and the sand takes the opposite force to round-off (1e-9 of it; the
+    # rigid bottom under the sand carries none: sand and ghost velocity are both at rest)
+    from scoursph.scene import load_scene
+    from scoursph.sph.state import PHASE_SEDIMENT, PHASE_WATER
+    scene = load_scene("config/scenes/channel_sand_bed.yaml",
+                       ["gravity=[0.0, 0.0]", f"numerics.bed_roughness={ROUGHNESS}"])
+    s = state_from_columns(initial_columns(scene))
+    model = Model(scene, s.capacity)
+    model.initialise(s)
+    fluid = s.live("kind") == KIND_FLUID
+    water = fluid & (s.live("phase") == PHASE_WATER)
+    sand = fluid & (s.live("phase") == PHASE_SEDIMENT)
+    s.live("u")[water] = log_law(s.live("z")[water])
+    s.live("u")[sand] = 0.0
+    model.evaluate(s)
+    force = s.live("mass") * s.live("ax")
+    on_water = float(np.sum(force[water])) / LENGTH
+    on_sand = float(np.sum(force[sand])) / LENGTH
+    assert on_water == pytest.approx(-1000.0 * FRICTION_VELOCITY ** 2, rel=0.02)
+    assert abs(on_water + on_sand) < 1e-9 * abs(on_water)

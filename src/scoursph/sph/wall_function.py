@@ -25,8 +25,10 @@ particle's share is its part of Gamma, and each takes u* from its own u_t and y,
 log layer is the same u*. Only water particles within 2h of a wall take it; sediment beside
 a wall keeps the paper's pair term. y is the nearest wall particle's centre distance less
 dx / 2 (as ``turbulence.wall_distance``), u_t the speed along that particle's wall normal
-(the whole speed where it has none). The k-epsilon wall function (eps at the log-layer value
-next to walls) is unchanged.
+(the whole speed where it has none). The same particles take the log law's shear
+u*/(kappa y) in the k-epsilon production in place of the SPH strain rate against the ghost
+velocity (``turbulence.turbulence_rates``; with it, the first row of the rigid channel had
+2.8 times the equilibrium k); the k-epsilon bound on eps next to walls is unchanged.
 
 It applies to no-slip walls only (numerics.wall_slip = no_slip); the scene says so if not.
 
@@ -44,7 +46,8 @@ pair term acts on the relative velocity, not against a ghost: no factor 2), and 
 term's m_j / rho_ij for a sediment particle j over the water's V_j. The same value enters the
 pair seen from the sediment particle, so the pair forces stay equal and opposite and the bed
 takes the stress that the water loses. It applies to every water particle within 2h of a
-sediment particle; k_s is the scene's (2.5 d50 = 4.5 mm for the paper's sand).
+sediment particle; k_s is the scene's (2.5 d50 = 4.5 mm for the paper's sand). Its u*^2 is
+what the Shields test of the freezing rule then reads (``rheology.held_by_water_stress``).
 """
 import math
 
@@ -61,7 +64,8 @@ SMALLEST_LOG = 1.0    # floor of ln(30 y / k_s) [-]
 def pair_term_share(dx: float, h: float) -> float:
     """Gamma [1/m] (module docstring): the viscous pair term's geometric sum per unit wall
     length, for a flat wall lattice of spacing dx under a fluid lattice of the same spacing,
-    both of volume dx^2 per particle, the wall three rows deep (enough for 2h <= 3 dx)."""
+    both of volume dx^2 per particle, as many fluid and wall rows as the kernel's support
+    2h reaches."""
     reach = int(math.ceil(2.0 * h / dx)) + 1
     offsets = np.arange(-reach, reach + 1) * dx
     wall_rows = -(np.arange(reach) + 0.5) * dx
