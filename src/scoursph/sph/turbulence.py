@@ -30,7 +30,9 @@ nearest wall particle centre, minus dx/2 to the wall surface) the state eps is h
 at the log-layer value c_mu^(3/4) k^(3/2) / (kappa y) after every integrator stage. (Using
 that value only inside the rates, and not in the state, drove eps to its floor and nu_t to
 1e120 under the hydraulic jump's impinging jet within 0.17 s.) This is the standard high-Reynolds treatment
-(Launder & Spalding 1974) and what the paper's resolution allows.
+(Launder & Spalding 1974) and what the paper's resolution allows. With the momentum wall
+function (numerics.wall_roughness or bed_roughness, ``wall_function``) the particles it acts
+on also take the log law's shear u*/(kappa y) in the production (``turbulence_rates``).
 
 The pair sums of Eq. 2 (diffusion and <eps>) visit the same neighbours as the force sweep and
 need its kernel, renormalized gradient and 1 / (r^2 + 0.01 h^2): they run inside its loop
