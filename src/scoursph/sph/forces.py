@@ -78,7 +78,10 @@ two viscosities, as conductances in series). Both are used for the momentum and 
 k-epsilon diffusion of the pair. Across a water-sediment interface where the sand carries eta_max = 0.01 m^2/s and the
 water nu_t ~ 1e-4 m^2/s, the arithmetic pair viscosity is 50 times the water's and ties the
 first water rows to the bed (docs/granular.md, "The flow's stress on the bed"); the harmonic
-one is twice the smaller of the two. Within one phase both give nu_i + nu_j.
+one is twice the smaller of the two. Within one phase both give nu_i + nu_j. With the bed's
+momentum wall function (numerics.bed_roughness > 0, ``wall_function``) a pair of two phases
+takes instead the viscosity that carries the rough log law's stress, and a wall pair adds
+the walls' (numerics.wall_roughness).
 
 Pressure term across phases (numerics.pressure_term): "monaghan" (the paper's,
 p_i / rho_i^2 + p_j / rho_j^2) or "colagrossi_landrini" ((p_i + p_j) / (rho_i rho_j),
