@@ -80,9 +80,12 @@ def pair_term_share(dx: float, h: float) -> float:
 
 
 @njit(cache=True)
-def nearest_neighbour(i, x, z, neighbours, start, stop, phase, skip_phase, period_x):
-    """Distance [m] and index of the nearest of the neighbours start..stop-1 of particle i,
-    leaving out those of phase skip_phase (-1 leaves out none); (1e300, -1) if none."""
+def nearest_boundary(i, x, z, neighbours, start, stop, phase, skip_phase, period_x, h,
+                     dx_lattice, roughness):
+    """The nearest of the neighbours start..stop-1 of particle i, leaving out those of phase
+    skip_phase (-1 leaves out none): its index (-1 if none lies within 2h), the distance y
+    [m] to the boundary's surface (its centre distance less dx / 2, at least dx / 2) and
+    kappa / ln(30 y / k_s) [-] (the log floored at SMALLEST_LOG)."""
     nearest = 1.0e300
     nearest_j = -1
     for m in range(start, stop):
@@ -94,16 +97,10 @@ def nearest_neighbour(i, x, z, neighbours, start, stop, phase, skip_phase, perio
         if r < nearest:
             nearest = r
             nearest_j = j
-    return nearest, nearest_j
-
-
-@njit(cache=True)
-def log_law_coefficients(nearest, dx_lattice, roughness):
-    """kappa / ln(30 y / k_s) [-] (the log's floor SMALLEST_LOG) and y [m], the distance to
-    the boundary's surface: the nearest boundary particle's centre distance less dx / 2, at
-    least dx / 2."""
+    if nearest >= 2.0 * h:
+        return -1, 0.0, 0.0
     y = max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
-    return KARMAN / max(math.log(30.0 * y / roughness), SMALLEST_LOG), y
+    return nearest_j, y, KARMAN / max(math.log(30.0 * y / roughness), SMALLEST_LOG)
 
 
 @njit(parallel=True, cache=True)
@@ -117,18 +114,17 @@ def wall_function_viscosity(ids, x, z, u, w, nu, phase, water_phase, neighbours,
     carries the same molecular viscosity), 0 for the others; log_law_shear[i] = u*/(kappa y)
     [1/s] for the same particles (the k-epsilon production there), 0 for the others.
     roughness = k_s [m], share = Gamma [1/m]."""
-    support = 2.0 * h
     for a in prange(ids.size):
         i = ids[a]
         extra[i] = 0.0
         log_law_shear[i] = 0.0
         if phase[i] != water_phase:
             continue
-        nearest, nearest_j = nearest_neighbour(i, x, z, neighbours, moving_count[i], count[i],
-                                               phase, -1, period_x)
-        if nearest >= support:
+        nearest_j, y, coefficient = nearest_boundary(i, x, z, neighbours, moving_count[i],
+                                                     count[i], phase, -1, period_x, h,
+                                                     dx_lattice, roughness)
+        if nearest_j < 0:
             continue
-        coefficient, y = log_law_coefficients(nearest, dx_lattice, roughness)
         n_x = wall_nx[nearest_j]
         n_z = wall_nz[nearest_j]
         normal = u[i] * n_x + w[i] * n_z          # 0 where the wall particle has no normal
@@ -150,18 +146,17 @@ def bed_function_viscosity(ids, x, z, u, w, rho_ref, phase, water_phase, neighbo
     [m^2/s^2] of the log law for the same particles, 0 for the others (the stress rho_w u*^2
     that the Shields test of the freezing rule reads, ``rheology.held_by_water_stress``).
     roughness = k_s [m], share = Gamma [1/m]."""
-    support = 2.0 * h
     for a in prange(ids.size):
         i = ids[a]
         bed_nu[i] = 0.0
         friction_velocity2[i] = 0.0
         if phase[i] != water_phase:
             continue
-        nearest, nearest_j = nearest_neighbour(i, x, z, neighbours, 0, moving_count[i], phase,
-                                               water_phase, period_x)
-        if nearest >= support:
+        nearest_j, y, coefficient = nearest_boundary(i, x, z, neighbours, 0, moving_count[i],
+                                                     phase, water_phase, period_x, h,
+                                                     dx_lattice, roughness)
+        if nearest_j < 0:
             continue
-        coefficient, y = log_law_coefficients(nearest, dx_lattice, roughness)
         relative = math.sqrt((u[i] - u[nearest_j]) ** 2 + (w[i] - w[nearest_j]) ** 2)
         density_factor = 2.0 * rho_ref[nearest_j] / (rho_ref[i] + rho_ref[nearest_j])
         bed_nu[i] = coefficient * coefficient * relative / (density_factor * share)
