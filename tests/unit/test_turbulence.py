@@ -61,7 +61,7 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     # M = I and grad v = 0, eps = 1e-12 (no production, no dissipation to speak of)
     volume = np.full(n, dx * dx)
     turbulence = (k, np.full(n, 1e-12), kind, 0, zeros, zeros, zeros, zeros, 0.09, 1.0, 1.3,
-                  1.44, 1.92, False, dx, dk, deps, np.zeros(n), np.zeros(n))
+                  1.44, 1.92, False, dx, dk, deps, np.zeros(n), np.zeros(n), zeros, 1.0e300, 1)
     force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zeros, zeros, zeros, zeros, zeros, zeros,
                 np.full(n, 1000.0), zeros, 1000.0 * volume, volume, zeros, zeros,
                 np.full(n, 1000.0), np.full(n, nu), nb, cnt, moving, h, length, ones, zeros,
@@ -102,3 +102,40 @@ def test_the_force_sweep_gives_every_row_its_production(roughness):
     expected = 0.09 * k**2 / eps * strain2 - eps
     assert np.abs(expected).max() > 1.0                     # the wall rows' production
     assert np.abs(s.live("dk")[fluid] - expected).max() < 1e-12 * np.abs(expected).max()
+
+
+@pytest.mark.parametrize("into_bed", [True, False])
+def test_a_closed_bed_takes_no_k_from_the_layers_above(into_bed):
+    # config/scenes/channel_sand_bed.yaml at rest, without gravity. The k-epsilon rates of
+    # every particle outside the bed (the water and the sand rows at c < c3 = 0.99; the bed,
+    # sand at c >= c3, starts three rows below the surface, beyond the water's kernel) are
+    # computed twice, the bed's k and eps the second time ten times the first. With
+    # diffusion_into_bed false the bed is out of the sums of Eq. 2: those rates must be equal
+    # to round-off (1e-12 of their scale); with the paper's form they must change (by more
+    # than 1e-3 of their scale) where a kernel reaches the bed.
+    from scoursph.scene import load_scene
+    from scoursph.scene.initial import initial_columns
+    from scoursph.sph.model import Model, state_from_columns
+    from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT
+    scene = load_scene("config/scenes/channel_sand_bed.yaml",
+                       ["gravity=[0.0, 0.0]", f"turbulence.diffusion_into_bed={str(into_bed).lower()}"])
+    s = state_from_columns(initial_columns(scene))
+    model = Model(scene, s.capacity)
+    model.initialise(s)
+    fluid = s.live("kind") == KIND_FLUID
+    s.live("k")[fluid] *= 1.0 + s.live("z")[fluid] / 0.1     # a gradient towards the bed
+    model.evaluate(s)
+    bed = fluid & (s.live("phase") == PHASE_SEDIMENT) & (s.live("conc") >= 0.99)
+    above = fluid & ~bed
+    assert 0 < bed.sum() < (s.live("phase")[fluid] == PHASE_SEDIMENT).sum()
+    first_dk = s.live("dk")[above].copy()
+    first_deps = s.live("deps")[above].copy()
+    s.live("k")[bed] *= 10.0
+    s.live("eps")[bed] *= 10.0
+    model.evaluate(s)
+    change_k = np.max(np.abs(s.live("dk")[above] - first_dk)) / np.max(np.abs(first_dk))
+    change_eps = np.max(np.abs(s.live("deps")[above] - first_deps)) / np.max(np.abs(first_deps))
+    if into_bed:
+        assert change_k > 1e-3 and change_eps > 1e-3
+    else:
+        assert change_k < 1e-12 and change_eps < 1e-12

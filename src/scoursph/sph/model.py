@@ -74,8 +74,10 @@ def build_components(scene) -> list:
     turbulence = scene.config.get("turbulence")
     if turbulence:
         # first: its viscosity hook sets nu = nu_ref + nu_t, which the granular blend reads
-        components.append(KEpsilonTurbulence(turbulence, scene.dx,
-                                             scene.initial_water_depth or scene.h))
+        sediment = scene.sediment
+        components.append(KEpsilonTurbulence(
+            turbulence, scene.dx, scene.initial_water_depth or scene.h,
+            float(sediment["concentration_thresholds"][2]) if sediment else None))
     if any(m["phase"] == "sediment" for m in scene.config["materials"].values()):
         # after turbulence: the Eq. 6 blend takes the nu it finds as the eddy viscosity
         from .granular import GranularPhase

@@ -23,6 +23,18 @@ viscous time step fell to 7e-9 s; a classic jump at Fr1 > 3.5 went from nu_t = 0
 1.3e5 m^2/s in 100 steps. With l_max = kappa H, nu_t <= 0.55 sqrt(k) 0.41 H, e.g. 2.5e-3 m^2/s
 for k = 0.01 m^2/s^2 and H = 0.1 m.
 
+The bed (``diffusion_into_bed``). In Eq. 2, as the paper prints it, the diffusion of k and eps
+runs over all neighbours "irrespective of the material" with the viscosity eta of each
+particle, which in the sand is the Eq. 6 viscosity (up to eta_max = 0.01 m^2/s, about 100
+times the near-bed eddy viscosity): k diffuses from the water into the bed and spreads there,
+where nothing produces it, so the bed is a sink of turbulent energy. That is the default
+(``diffusion_into_bed: true``). With ``false`` a sediment particle with c >= c3 (where Eq. 6 is
+pure Mohr-Coulomb, the bed) is left out of the diffusion sums, both as a target and as a
+neighbour: the bed carries no k or eps flux and is out of the Shepard average <eps>, as a
+wall is. Its own k and eps are still
+integrated (production and dissipation only) and enter nothing but its own Eq. 6 blend, which
+at c >= c3 does not read them.
+
 Wall treatment (an equilibrium wall function, not a resolved viscous sublayer, which a 2 mm
 particle cannot resolve): walls carry no k or eps flux (wall neighbours are left out of the
 diffusion sums), and in the layer of fluid next to a wall (distance y < 2h from the
@@ -44,14 +56,14 @@ import numpy as np
 from numba import njit, prange
 
 from .neighbours import pair_offset
-from .state import KIND_FLUID, KIND_WALL
+from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
 
 K_MIN = 1.0e-10     # [m^2/s^2]
 EPS_MIN = 1.0e-10   # [m^2/s^3]
 KARMAN = 0.41
 
 DEFAULTS = {"c_mu": 0.09, "sigma_k": 1.0, "sigma_eps": 1.3, "c_eps1": 1.44, "c_eps2": 1.92,
-            "initial_intensity": 0.01, "wall_function": True}
+            "initial_intensity": 0.01, "wall_function": True, "diffusion_into_bed": True}
 
 
 def model_constants(options: dict) -> dict:
@@ -72,6 +84,17 @@ def eddy_viscosity(n, k, eps, c_mu, kind, moving_kind, nu):
     for i in prange(n):
         if kind[i] == moving_kind:
             nu[i] += c_mu * k[i] * k[i] / eps[i]
+
+
+@njit(inline="always", cache=True)
+def bed_flux_open(phase, conc, sediment_phase, closed_concentration):
+    """1.0 if a particle takes part in the diffusion of k and eps, 0.0 if it is bed: sediment
+    with a concentration (Eq. 3) of at least closed_concentration (c3 with
+    ``diffusion_into_bed: false``; above any concentration otherwise). A pair with a closed
+    particle carries no flux and no share of <eps>, as a wall pair (module docstring)."""
+    if phase == sediment_phase and conc >= closed_concentration:
+        return 0.0
+    return 1.0
 
 
 @njit(inline="always", cache=True)
@@ -147,9 +170,14 @@ class KEpsilonTurbulence:
 
     needs_velocity_gradient = True
 
-    def __init__(self, options: dict, dx: float, water_depth: float):
+    def __init__(self, options: dict, dx: float, water_depth: float, bed_concentration=None):
+        """bed_concentration: c3 of the scene's sediment (None without sediment); the bed
+        closes to the diffusion of k and eps from it with ``diffusion_into_bed: false``."""
         self.c = model_constants(options)
         self.dx = dx
+        self.closed_bed_concentration = (
+            float(bed_concentration) if bed_concentration is not None
+            and not self.c["diffusion_into_bed"] else 1.0e300)
         # the length bound (module docstring): kappa H unless the scene gives l_max [m]
         self.max_length = float(options.get("max_mixing_length", KARMAN * water_depth))
         if "initial_k" in options:
@@ -177,7 +205,7 @@ class KEpsilonTurbulence:
         return (s.k, s.eps, s.kind, KIND_FLUID, s.dudx, s.dudz, s.dwdx, s.dwdz, c["c_mu"],
                 c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
                 bool(c["wall_function"]), self.dx, s.dk, s.deps, s.wall_y,
-                model.log_law_shear)
+                model.log_law_shear, s.conc, self.closed_bed_concentration, PHASE_SEDIMENT)
 
     def save_step_start(self, model, s):
         n = s.n
