@@ -53,10 +53,10 @@ VARIANTS = {
     # the defaults with the bed's log-law wall function, k_s = 2.5 d50 (sph/wall_function.py)
     "bed_log_law": ["numerics.interface_viscosity=harmonic",
                     "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045"],
-    # the defaults with the bed (c >= c3) closed to the diffusion of k and eps (sph/turbulence.py)
-    "harmonic_shields_closed_bed": ["numerics.interface_viscosity=harmonic",
-                                    "materials.sand.freeze_flow_test=shields",
-                                    "turbulence.diffusion_into_bed=false"],
+    # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
+    "harmonic_shields_bed_wall_c2": ["numerics.interface_viscosity=harmonic",
+                                     "materials.sand.freeze_flow_test=shields",
+                                     "turbulence.bed_as_wall_above=c2"],
 }
 
 

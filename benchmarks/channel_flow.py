@@ -21,9 +21,9 @@ rho g h S = 2.91 Pa):
   (numerics.wall_roughness; sph/wall_function.py); sand_immobile_bed_function:
   sand_immobile_harmonic with the same law at the water-sand interface
   (numerics.bed_roughness).
-- sand_immobile_harmonic_closed_bed, sand_immobile_bed_function_closed_bed: the two sand cases
-  with the bed (sand at c >= c3) closed to the diffusion of k and eps
-  (turbulence.diffusion_into_bed = false; sph/turbulence.py).
+- sand_immobile_harmonic_bed_wall_c2 / _c3, sand_immobile_bed_function_bed_wall_c2 / _c3:
+  the two sand cases with the sediment at c >= c2 (c3) a wall for k and eps: no flux, the
+  log-layer bound on eps beside it (turbulence.bed_as_wall_above; sph/turbulence.py).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -60,8 +60,9 @@ SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml
           "sand_immobile_harmonic_shifting": "channel_sand_bed.yaml",
           "rigid_wall_function": "channel_rigid.yaml",
           "sand_immobile_bed_function": "channel_sand_bed.yaml",
-          "sand_immobile_harmonic_closed_bed": "channel_sand_bed.yaml",
-          "sand_immobile_bed_function_closed_bed": "channel_sand_bed.yaml"}
+          **{f"{case}_bed_wall_{c}": "channel_sand_bed.yaml"
+             for case in ("sand_immobile_harmonic", "sand_immobile_bed_function")
+             for c in ("c2", "c3")}}
 # immobile: a cohesion far above any stress, held by the strain-rate freezing test (the
 # Shields test would release the surface layer whatever the cohesion)
 IMMOBILE = ["materials.sand.cohesion=100000.0", "materials.sand.freeze_flow_test=strain_rate"]
@@ -75,12 +76,11 @@ CASE_SETTINGS = {"rigid": [],
                  "rigid_wall_function": [f"numerics.wall_roughness={K_S}"],
                  "sand_immobile_bed_function": IMMOBILE + [
                      "numerics.interface_viscosity=harmonic", f"numerics.bed_roughness={K_S}"]}
-# the same with the bed (sand at c >= c3) closed to the diffusion of k and eps
-CLOSED_BED = ["turbulence.diffusion_into_bed=false"]
-CASE_SETTINGS["sand_immobile_harmonic_closed_bed"] = (CASE_SETTINGS["sand_immobile_harmonic"]
-                                                      + CLOSED_BED)
-CASE_SETTINGS["sand_immobile_bed_function_closed_bed"] = (
-    CASE_SETTINGS["sand_immobile_bed_function"] + CLOSED_BED)
+# the two sand cases with the bed (sand at c >= c2 or c3) a wall for k and eps
+for case in ("sand_immobile_harmonic", "sand_immobile_bed_function"):
+    for c in ("c2", "c3"):
+        CASE_SETTINGS[f"{case}_bed_wall_{c}"] = (CASE_SETTINGS[case]
+                                                 + [f"turbulence.bed_as_wall_above={c}"])
 
 
 def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> list:

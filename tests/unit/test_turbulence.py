@@ -104,13 +104,13 @@ def test_the_force_sweep_gives_every_row_its_production(roughness):
     assert np.abs(s.live("dk")[fluid] - expected).max() < 1e-12 * np.abs(expected).max()
 
 
-@pytest.mark.parametrize("into_bed", [True, False])
-def test_a_closed_bed_takes_no_k_from_the_layers_above(into_bed):
+@pytest.mark.parametrize("bed_as_wall", ["none", "c3"])
+def test_a_closed_bed_takes_no_k_from_the_layers_above(bed_as_wall):
     # config/scenes/channel_sand_bed.yaml at rest, without gravity. The k-epsilon rates of
     # every particle outside the bed (the water and the sand rows at c < c3 = 0.99; the bed,
     # sand at c >= c3, starts three rows below the surface, beyond the water's kernel) are
     # computed twice, the bed's k and eps the second time ten times the first. With
-    # diffusion_into_bed false the bed is out of the sums of Eq. 2: those rates must be equal
+    # bed_as_wall_above c3 the bed is out of the sums of Eq. 2: those rates must be equal
     # to round-off (1e-12 of their scale); with the paper's form they must change (by more
     # than 1e-3 of their scale) where a kernel reaches the bed.
     from scoursph.scene import load_scene
@@ -118,7 +118,7 @@ def test_a_closed_bed_takes_no_k_from_the_layers_above(into_bed):
     from scoursph.sph.model import Model, state_from_columns
     from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT
     scene = load_scene("config/scenes/channel_sand_bed.yaml",
-                       ["gravity=[0.0, 0.0]", f"turbulence.diffusion_into_bed={str(into_bed).lower()}"])
+                       ["gravity=[0.0, 0.0]", f"turbulence.bed_as_wall_above={bed_as_wall}"])
     s = state_from_columns(initial_columns(scene))
     model = Model(scene, s.capacity)
     model.initialise(s)
@@ -135,7 +135,7 @@ def test_a_closed_bed_takes_no_k_from_the_layers_above(into_bed):
     model.evaluate(s)
     change_k = np.max(np.abs(s.live("dk")[above] - first_dk)) / np.max(np.abs(first_dk))
     change_eps = np.max(np.abs(s.live("deps")[above] - first_deps)) / np.max(np.abs(first_deps))
-    if into_bed:
+    if bed_as_wall == "none":
         assert change_k > 1e-3 and change_eps > 1e-3
     else:
         assert change_k < 1e-12 and change_eps < 1e-12

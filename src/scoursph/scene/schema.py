@@ -293,10 +293,11 @@ SCENE_SCHEMA = {
                 "c_mu": POSITIVE, "sigma_k": POSITIVE, "sigma_eps": POSITIVE,
                 "c_eps1": POSITIVE, "c_eps2": POSITIVE,
                 "wall_function": {"type": "boolean"},
-                "diffusion_into_bed": {
-                    "type": "boolean", "description": "true (the paper's Eq. 2): k and eps "
-                    "diffuse into the sand with its Eq. 6 viscosity; false: sediment at c >= c3 "
-                    "carries no k or eps flux, as a wall (sph/turbulence.py)"},
+                "bed_as_wall_above": {
+                    "enum": ["none", "c2", "c3"], "description": "none (the paper's Eq. 2): k "
+                    "and eps diffuse into the sand with its Eq. 6 viscosity; c2 / c3: sediment "
+                    "at c >= c2 / c3 is a wall for k and eps, no flux and the log-layer bound "
+                    "on eps beside it (sph/turbulence.py)"},
                 "max_mixing_length": {
                     **POSITIVE, "description": "upper bound l_max of the turbulent length "
                     "c_mu^(3/4) k^(3/2) / eps [m] (eps >= c_mu^(3/4) k^(3/2) / l_max); "

@@ -97,7 +97,8 @@ from numba import njit, prange
 from .correction import matrix_of, renormalized
 from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
-from .turbulence import bed_flux_open, diffusion_weight, turbulence_rates, wall_distance
+from .turbulence import (bed_distance, bed_flux_open, diffusion_weight, turbulence_rates,
+                         wall_distance)
 
 CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacings
 # numerics.density_diffusion_interface -> (w_ij of a pair of two phases, weight of rho_0,j in
@@ -189,8 +190,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     kind, fluid kind, the velocity gradient, the constants of Eq. 2, the wall function's
     switch and dx, the outputs dk, deps, wall_y, the log-law shear of the momentum wall
     function, ``wall_function``, 0 where it does not act, and the concentration, the
-    concentration from which a sediment particle closes the bed to the diffusion of k and eps,
-    ``bed_flux_open``, and the sediment's phase id). Numba compiles one version per argument
+    concentration from which sediment is a wall for k and eps, ``bed_flux_open`` and
+    ``bed_distance``, and the sediment's phase id). Numba compiles one version per argument
     type and drops the ``turbulence is not None`` branches from the version for None, so a
     scene without turbulence runs the force sweep alone. With it, the diffusion and Shepard
     sums of Eq. 2 reuse this loop's kernel, renormalized gradient and 1 / (r^2 + 0.01 h^2)
@@ -207,7 +208,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     if turbulence is not None:
         (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
          c_eps2, wall_function, dx_lattice, dk, deps, wall_y, log_law_shear, conc,
-         closed_bed_concentration, sediment_phase) = turbulence
+         bed_concentration, sediment_phase) = turbulence
         w0 = wendland_c2(0.0, h)
     for part in prange(parts.size - 1):
         for t in range(parts[part], parts[part + 1]):
@@ -236,7 +237,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 eps_i = eps[i]
                 diffusion_k = 0.0
                 diffusion_eps = 0.0
-                open_i = bed_flux_open(phase_i, conc[i], sediment_phase, closed_bed_concentration)
+                open_i = bed_flux_open(phase_i, conc[i], sediment_phase, bed_concentration)
                 eps_sum = volume[i] * eps_i * w0      # the Shepard sum of <eps>, self term first
                 shepard = volume[i] * w0
             for m in range(moving_count[i]):          # moving neighbours
@@ -277,7 +278,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 smooth_w -= dw * weight
                 if turbulence is not None:
                     open_ij = open_i * bed_flux_open(phase[j], conc[j], sediment_phase,
-                                                     closed_bed_concentration)
+                                                     bed_concentration)
                     diffusion = open_ij * diffusion_weight(volume[j], nu_sum, dx, dz, cgx, cgz,
                                                            inv_r2)
                     diffusion_k += diffusion * (k_i - k[j])
@@ -334,6 +335,10 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                         log_law_shear[i])
                     wall_y[i] = (wall_distance(i, x, z, neighbours, moving_count, count, period_x,
                                                h, dx_lattice) if wall_function else 1.0e300)
+                    if wall_function and bed_concentration < 1.0e299 and phase_i != sediment_phase:
+                        wall_y[i] = min(wall_y[i], bed_distance(
+                            i, x, z, neighbours, moving_count, period_x, h, dx_lattice, phase,
+                            conc, sediment_phase, bed_concentration))
                 else:
                     dk[i] = 0.0
                     deps[i] = 0.0

@@ -77,7 +77,7 @@ def build_components(scene) -> list:
         sediment = scene.sediment
         components.append(KEpsilonTurbulence(
             turbulence, scene.dx, scene.initial_water_depth or scene.h,
-            float(sediment["concentration_thresholds"][2]) if sediment else None))
+            sediment["concentration_thresholds"] if sediment else None))
     if any(m["phase"] == "sediment" for m in scene.config["materials"].values()):
         # after turbulence: the Eq. 6 blend takes the nu it finds as the eddy viscosity
         from .granular import GranularPhase

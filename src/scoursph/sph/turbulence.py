@@ -23,17 +23,20 @@ viscous time step fell to 7e-9 s; a classic jump at Fr1 > 3.5 went from nu_t = 0
 1.3e5 m^2/s in 100 steps. With l_max = kappa H, nu_t <= 0.55 sqrt(k) 0.41 H, e.g. 2.5e-3 m^2/s
 for k = 0.01 m^2/s^2 and H = 0.1 m.
 
-The bed (``diffusion_into_bed``). In Eq. 2, as the paper prints it, the diffusion of k and eps
+The bed (``bed_as_wall_above``). In Eq. 2, as the paper prints it, the diffusion of k and eps
 runs over all neighbours "irrespective of the material" with the viscosity eta of each
 particle, which in the sand is the Eq. 6 viscosity (up to eta_max = 0.01 m^2/s, about 100
 times the near-bed eddy viscosity): k diffuses from the water into the bed and spreads there,
 where nothing produces it, so the bed is a sink of turbulent energy. That is the default
-(``diffusion_into_bed: true``). With ``false`` a sediment particle with c >= c3 (where Eq. 6 is
-pure Mohr-Coulomb, the bed) is left out of the diffusion sums, both as a target and as a
-neighbour: the bed carries no k or eps flux and is out of the Shepard average <eps>, as a
-wall is. Its own k and eps are still
-integrated (production and dissipation only) and enter nothing but its own Eq. 6 blend, which
-at c >= c3 does not read them.
+(``bed_as_wall_above: none``). With ``c3`` (or ``c2``) a sediment particle with c >= c3 (c2)
+is bed, and the bed is a wall for k and eps: it is left out of the diffusion sums and the
+Shepard average <eps>, both as a target and as a neighbour, and the water within 2h of it takes
+the wall's bound on eps below, with y its distance to the nearest bed particle less dx/2 (the
+nearer of wall and bed). The bed's own k and eps are still integrated (production and
+dissipation only) and enter nothing but its own Eq. 6 blend, which at c >= c1 does not read
+them. (At dx = 12.5 mm the bed's top particle row has c = 0.67-0.72 and the second 0.97, so
+with ``c3`` the bed starts three rows down, beyond the water's kernel; ``c2`` makes the top
+row the bed's surface, as the freezing rule does.)
 
 Wall treatment (an equilibrium wall function, not a resolved viscous sublayer, which a 2 mm
 particle cannot resolve): walls carry no k or eps flux (wall neighbours are left out of the
@@ -63,7 +66,7 @@ EPS_MIN = 1.0e-10   # [m^2/s^3]
 KARMAN = 0.41
 
 DEFAULTS = {"c_mu": 0.09, "sigma_k": 1.0, "sigma_eps": 1.3, "c_eps1": 1.44, "c_eps2": 1.92,
-            "initial_intensity": 0.01, "wall_function": True, "diffusion_into_bed": True}
+            "initial_intensity": 0.01, "wall_function": True, "bed_as_wall_above": "none"}
 
 
 def model_constants(options: dict) -> dict:
@@ -87,12 +90,12 @@ def eddy_viscosity(n, k, eps, c_mu, kind, moving_kind, nu):
 
 
 @njit(inline="always", cache=True)
-def bed_flux_open(phase, conc, sediment_phase, closed_concentration):
+def bed_flux_open(phase, conc, sediment_phase, bed_concentration):
     """1.0 if a particle takes part in the diffusion of k and eps, 0.0 if it is bed: sediment
-    with a concentration (Eq. 3) of at least closed_concentration (c3 with
-    ``diffusion_into_bed: false``; above any concentration otherwise). A pair with a closed
-    particle carries no flux and no share of <eps>, as a wall pair (module docstring)."""
-    if phase == sediment_phase and conc >= closed_concentration:
+    with a concentration (Eq. 3) of at least bed_concentration (c3 or c2 with
+    ``bed_as_wall_above``; above any concentration with ``none``). A pair with a bed particle
+    carries no flux and no share of <eps>, as a wall pair (module docstring)."""
+    if phase == sediment_phase and conc >= bed_concentration:
         return 0.0
     return 1.0
 
@@ -147,6 +150,23 @@ def wall_distance(i, x, z, neighbours, moving_count, count, period_x, h, dx_latt
     return 1.0e300
 
 
+@njit(inline="always", cache=True)
+def bed_distance(i, x, z, neighbours, moving_count, period_x, h, dx_lattice, phase, conc,
+                 sediment_phase, bed_concentration):
+    """Distance y of particle i to the bed's surface within 2h (``bed_flux_open``): the nearest
+    bed particle's centre distance minus dx/2 and at least dx/2 [m]; 1e300 if none is that
+    near. (Its own pass over the moving part of the row, as ``wall_distance``.)"""
+    nearest = 1.0e300
+    for m in range(moving_count[i]):
+        j = neighbours[i, m]
+        if bed_flux_open(phase[j], conc[j], sediment_phase, bed_concentration) == 0.0:
+            dx, dz = pair_offset(x, z, i, j, period_x)
+            nearest = min(nearest, (dx * dx + dz * dz) ** 0.5)
+    if nearest < 2.0 * h:
+        return max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
+    return 1.0e300
+
+
 @njit(parallel=True, cache=True)
 def advance_turbulence(n, fraction_dt, kind, moving_kind, k, eps, k_old, eps_old, dk, deps,
                        wall_y, c_mu, max_length):
@@ -170,14 +190,14 @@ class KEpsilonTurbulence:
 
     needs_velocity_gradient = True
 
-    def __init__(self, options: dict, dx: float, water_depth: float, bed_concentration=None):
-        """bed_concentration: c3 of the scene's sediment (None without sediment); the bed
-        closes to the diffusion of k and eps from it with ``diffusion_into_bed: false``."""
+    def __init__(self, options: dict, dx: float, water_depth: float, thresholds=None):
+        """thresholds: the concentrations (c1, c2, c3) of the scene's sediment (None without
+        sediment), from which ``bed_as_wall_above`` takes the bed's."""
         self.c = model_constants(options)
         self.dx = dx
-        self.closed_bed_concentration = (
-            float(bed_concentration) if bed_concentration is not None
-            and not self.c["diffusion_into_bed"] else 1.0e300)
+        choice = self.c["bed_as_wall_above"]
+        self.bed_concentration = (float(thresholds[{"c2": 1, "c3": 2}[choice]])
+                                  if thresholds is not None and choice != "none" else 1.0e300)
         # the length bound (module docstring): kappa H unless the scene gives l_max [m]
         self.max_length = float(options.get("max_mixing_length", KARMAN * water_depth))
         if "initial_k" in options:
@@ -205,7 +225,7 @@ class KEpsilonTurbulence:
         return (s.k, s.eps, s.kind, KIND_FLUID, s.dudx, s.dudz, s.dwdx, s.dwdz, c["c_mu"],
                 c["sigma_k"], c["sigma_eps"], c["c_eps1"], c["c_eps2"],
                 bool(c["wall_function"]), self.dx, s.dk, s.deps, s.wall_y,
-                model.log_law_shear, s.conc, self.closed_bed_concentration, PHASE_SEDIMENT)
+                model.log_law_shear, s.conc, self.bed_concentration, PHASE_SEDIMENT)
 
     def save_step_start(self, model, s):
         n = s.n
