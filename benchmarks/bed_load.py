@@ -20,7 +20,8 @@ top sand row (the band -dx <= z < 0 of the initial bed) the stress rho_g nu ||s|
 compares with the yield stress, ||s|| itself, the frozen fraction and an estimate of Eq. 4's
 yield stress (the SPH pressure less a hydrostatic pore pressure under the uniform depth; in
 the CSV only, as it scatters with the pressure noise).
-Writes results/verification/bed_load.csv, bed_load.md (the table for docs) and bed_load.png.
+Writes results/verification/bed_load.csv, bed_load.md (the table for docs) and bed_load.png:
+the rows of this call replace those of the same variant, dx and theta, the others stay.
 """
 import argparse
 import math
@@ -33,7 +34,7 @@ import numpy as np
 import pandas as pd
 
 from channel_flow import (D50, DEPTH, G, LENGTH, OUT, POROSITY, RHO_BED, RHO_S, RHO_W,
-                          flow_settings, run_case, window_snapshots)
+                          flow_settings, merged_table, run_case, window_snapshots)
 from scoursph.post import channel
 
 # the paper's choices: the arithmetic pair of Eq. 2, freezing above c2 by the strain rate
@@ -143,15 +144,15 @@ def main(argv=None):
                 rows.append({"variant": variant, **measure(run, theta, args.dx, args.window)})
             except (OSError, IndexError) as error:
                 print(f"{run.name}: not measured ({error})")
-    table = pd.DataFrame(rows)
     OUT.mkdir(parents=True, exist_ok=True)
+    table = merged_table(OUT / "bed_load.csv", rows, ["variant", "dx_m", "theta"])
     table.to_csv(OUT / "bed_load.csv", index=False)
     columns = ["variant", "theta", "dx_m", "tau_momentum_Pa", "q_s_m2_s", "q_star",
                "q_star_wong_parker", "q_star_mpm", "tau_eq4_top_sand_row_Pa",
                "strain_rate_top_sand_row_1_s",
                "frozen_fraction_top_sand_row", "sand_u_top_row_m_s", "sand_u_bottom_row_m_s"]
     (OUT / "bed_load.md").write_text(table[columns].to_markdown(index=False, floatfmt=".3g") + "\n")
-    print(table.T.to_string())
+    print(pd.DataFrame(rows).T.to_string())
     fig, ax = plt.subplots(figsize=(5, 4))
     th = np.logspace(np.log10(0.015), np.log10(0.5), 200)
     ax.plot(th, channel.wong_parker(th), "k-", label="Wong & Parker (2006)")

@@ -31,7 +31,8 @@ on the bed (rho sqrt(c_mu) k and rho nu du/dz at the first water row; in the top
 rho_g nu ||s||, the stress Eq. 4 compares with the yield stress) and the mean velocity of every
 water row against the rough-wall log law u/u* = (1/0.41) ln(30 z / k_s), k_s = 2.5 d50 =
 4.5 mm, with the roughness that fits the rows, k_s,fit = 30 z exp(-kappa u/u*) (geometric
-mean over rows 2 to 7). Writes results/verification/channel_flow.csv and .png.
+mean over rows 2 to 7). Writes results/verification/channel_flow.csv (the rows of this call
+replace those of the same case, theta and dx; the others stay) and .png (this call's cases).
 """
 import argparse
 import math
@@ -112,6 +113,21 @@ def run_case(scene_file: str, run: Path, settings: list, water_block: int) -> st
     return last
 
 
+def merged_table(path: Path, rows: list, keys: list) -> pd.DataFrame:
+    """The rows of this call over those already in the CSV at ``path``: an earlier row with
+    the same values of ``keys`` is replaced, the others are kept (so that runs of other
+    cases, Shields numbers or dx stay in the table)."""
+    table = pd.DataFrame(rows)
+    if path.exists():
+        earlier = pd.read_csv(path)
+        if set(keys) <= set(earlier.columns):
+            new_keys = set(map(tuple, table[keys].astype(str).values))
+            kept = earlier[[tuple(v) not in new_keys
+                            for v in earlier[keys].astype(str).values]]
+            table = pd.concat([kept, table], ignore_index=True)
+    return table.sort_values(keys, kind="stable", ignore_index=True)
+
+
 def window_snapshots(run: Path, window: float) -> list:
     times = snapshot_times(run)
     return [read_snapshot(run, k) for k in range(snapshot_count(run))
@@ -175,16 +191,17 @@ def main(argv=None):
                      flow_settings(args.theta, args.dx, args.end_time, 1.0) + CASE_SETTINGS[case],
                      water_block=0 if SCENES[case] == "channel_rigid.yaml" else 1)
         if not (run / "particles.h5").exists():     # the run stopped: nothing to measure
-            rows.append({"case": case, "theta": args.theta, "status": "not measured"})
+            rows.append({"case": case, "theta": args.theta, "dx_m": args.dx,
+                         "status": "not measured"})
             continue
         row, zh, uu = measure(run, slope, args.dx, args.window,
                               SCENES[case] != "channel_rigid.yaml")
         rows.append({"case": case, "theta": args.theta, **row})
         profiles[case] = (zh, uu)
-    table = pd.DataFrame(rows)
     OUT.mkdir(parents=True, exist_ok=True)
+    table = merged_table(OUT / "channel_flow.csv", rows, ["case", "theta", "dx_m"])
     table.to_csv(OUT / "channel_flow.csv", index=False)
-    print(table.T.to_string())
+    print(pd.DataFrame(rows).T.to_string())
     fig, ax = plt.subplots(figsize=(5, 4))
     zz = np.linspace(0.02, 1.0, 100)
     ax.plot(channel.rough_log_law(zz * DEPTH, 1.0, K_S), zz, "k-",
