@@ -207,6 +207,11 @@ SCENE_SCHEMA = {
                     "description": "pair pressure term of Eq. 1: p_i/rho_i^2 + p_j/rho_j^2 "
                                    "(monaghan, the paper's) or (p_i + p_j)/(rho_i rho_j) "
                                    "(colagrossi_landrini); sph/forces.py"},
+                "continuity": {
+                    "enum": ["mass", "volume"],
+                    "description": "neighbour weight of the continuity equation: m_j (mass, "
+                                   "the paper's Eq. 1) or rho_i V_j (volume, the multiphase "
+                                   "form, exact across a density jump); sph/forces.py"},
                 "interface_viscosity": {
                     "enum": ["arithmetic", "harmonic"],
                     "description": "viscosity of a water-sediment pair in the viscous and "
@@ -368,6 +373,7 @@ NUMERICS_DEFAULTS = {
     "density_diffusion": 0.1,
     "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",
+    "continuity": "mass",
     "interface_viscosity": "harmonic",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",

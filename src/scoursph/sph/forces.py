@@ -138,6 +138,18 @@ def viscous_coefficient(mass_j, inv_rho_mean, nu_sum, a11, a12, a21, a22, m11_j,
     return mass_j * inv_rho_mean * nu_sum * (dx * sgx + dz * sgz) * inv_r2
 
 
+@njit(inline="always", cache=True)
+def continuity_weight(mass_j, rho_i, volume_j, volume_continuity):
+    """The weight of neighbour j in D rho_i / Dt = sum_j weight (v_i - v_j) . grad^ W_ij
+    [kg/m]: m_j in the paper's Eq. 1 (volume_continuity 0), rho_i V_j with V_j = m_j / rho_j
+    in the multiphase form (volume_continuity 1; Colagrossi & Landrini 2003, Hu & Adams
+    2006). The two differ by rho_j / rho_i: within one phase by the density's fluctuation
+    (about 1e-3), across the water-sand interface by the density ratio. With m_j a water
+    particle among sand particles takes twice its velocity divergence into its density, and
+    a sand particle half of it."""
+    return mass_j + volume_continuity * (rho_i * volume_j - mass_j)
+
+
 @njit(parallel=True, cache=True, fastmath=True)
 def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
                 volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
@@ -161,11 +173,14 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     laplacian_weight: 1 for the Laplacian viscous operator, 0 where ``stress_divergence_sweep``
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).
     diffusion_coef = delta h c [m^2/s]; interface = (phase, cross_phase_weight,
-    hydrostatic_mix, colagrossi_weight, harmonic_weight): the particles' phases, w_ij of a
+    hydrostatic_mix, colagrossi_weight, harmonic_weight, volume_continuity): the particles'
+    phases, w_ij of a
     pair of two phases (1 or 0), the weight of rho_0,j in rho_0,ij (0 own reference, 0.5 pair
     mean), the weight of the Colagrossi-Landrini pressure term (1) against Monaghan's (0) and
     whether a pair of two phases takes the harmonic mean viscosity (1) or the arithmetic (0)
-    in the momentum and the k-epsilon diffusion, module docstring; alpha: Monaghan artificial
+    in the momentum and the k-epsilon diffusion, and whether the continuity equation takes
+    each neighbour's mass m_j (0, the paper's Eq. 1) or rho_i V_j (1; ``continuity_weight``),
+    module docstring; alpha: Monaghan artificial
     viscosity (0 in the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and
     contact_coef = D [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
     where the wall particle has one and along x_i - x_j where it is zero; wall_extra_nu
@@ -203,7 +218,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     inv_c2 = 1.0 / (sound_speed * sound_speed)
     contact2 = contact_radius * contact_radius
     viscosity_scale = alpha * sound_speed * h
-    phase, cross_phase_weight, hydrostatic_mix, colagrossi_weight, harmonic_weight = interface
+    (phase, cross_phase_weight, hydrostatic_mix, colagrossi_weight, harmonic_weight,
+     volume_continuity) = interface
     monaghan_weight = 1.0 - colagrossi_weight
     if turbulence is not None:
         (k, eps, kind, fluid_kind, dudx, dudz, dwdx, dwdz, c_mu, sigma_k, sigma_eps, c_eps1,
@@ -249,7 +265,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 dw = w_i - w[j]
                 inv_r2 = 1.0 / (r2 + eps2)
                 inv_rho_mean = 2.0 / (rho_i + rho[j])
-                rate += mass_j * (du * cgx + dw * cgz)
+                rate += continuity_weight(mass_j, rho_i, volume[j], volume_continuity) * (
+                    du * cgx + dw * cgz)
                 # pressure (Monaghan) and artificial viscosity
                 approach = min(du * dx + dw * dz, 0.0)
                 pair_pressure = (monaghan_weight * (p_over_rho2_i + p_over_rho2[j])
@@ -295,7 +312,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 dw = w_i - w_mirror[j]
                 inv_r2 = 1.0 / (r2 + eps2)
                 inv_rho_mean = 2.0 / (rho_i + rho[j])
-                rate += mass_j * (du * cgx + dw * cgz)
+                rate += continuity_weight(mass_j, rho_i, volume[j], volume_continuity) * (
+                    du * cgx + dw * cgz)
                 # local_wall = 1: the wall particle's pressure extrapolated from particle i alone,
                 # p_w = max(p_i + rho_i g . (x_j - x_i), 0) (see the module docstring)
                 head = -(gravity_x * dx + gravity_z * dz)     # g . (x_j - x_i) [m^2/s^2]

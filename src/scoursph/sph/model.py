@@ -135,6 +135,7 @@ class Model:
         self.interface_weights = forces.INTERFACE_WEIGHTS[self.numerics["density_diffusion_interface"]]
         self.colagrossi_weight = float(self.numerics["pressure_term"] == "colagrossi_landrini")
         self.harmonic_weight = float(self.numerics["interface_viscosity"] == "harmonic")
+        self.volume_continuity = float(self.numerics["continuity"] == "volume")
         self.stress_divergence = self.numerics["viscous_operator"] == "stress_divergence"
         self.contact_radius = forces.CONTACT_RADIUS_IN_DX * scene.dx
         self.contact_coef = self.numerics["wall_repulsion"] * self.sound_speed ** 2
@@ -324,7 +325,7 @@ class Model:
                            self.walls_only_push, self.local_wall, *self.gravity,
                            self.sound_speed, self.diffusion_coef,
                            (s.phase, *self.interface_weights, self.colagrossi_weight,
-                            self.harmonic_weight),
+                            self.harmonic_weight, self.volume_continuity),
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
                            self.contact_radius, self.contact_coef, s.wall_nx, s.wall_nz,
                            self.wall_extra_nu, self.bed_nu, float(self.bed_roughness > 0.0),
