@@ -41,15 +41,18 @@ OUT = REPO / "results/verification"
 RHO_W, RHO_B, G = 1000.0, 1990.0, 9.81
 
 
-def case_name(dx, interface, freeze, pressure_term, yield_pressure):
-    return f"dx{dx * 1000:g}mm_{interface}_freeze-{freeze}_{pressure_term}_{yield_pressure}"
+def case_name(dx, interface, freeze, pressure_term, yield_pressure, continuity="mass"):
+    return (f"dx{dx * 1000:g}mm_{interface}_freeze-{freeze}_{pressure_term}_{yield_pressure}"
+            + ("" if continuity == "mass" else f"_{continuity}-continuity"))
 
 
-def run_case(dx, interface, freeze, pressure_term, yield_pressure, end_time, reuse=False):
-    run = OUT / "bed_at_rest" / case_name(dx, interface, freeze, pressure_term, yield_pressure)
+def run_case(dx, interface, freeze, pressure_term, yield_pressure, continuity, end_time,
+             reuse=False):
+    run = OUT / "bed_at_rest" / case_name(dx, interface, freeze, pressure_term, yield_pressure,
+                                          continuity)
     settings = [f"resolution.dx={dx}", f"output.end_time={end_time}", "output.interval=5",
                 f"numerics.density_diffusion_interface={interface}",
-                f"numerics.pressure_term={pressure_term}",
+                f"numerics.pressure_term={pressure_term}", f"numerics.continuity={continuity}",
                 f"materials.sand.yield_pressure={yield_pressure}",
                 f"materials.sand.freeze_unyielded={'true' if freeze == 'on' else 'false'}"]
     command = [sys.executable, "-m", "scoursph.cli", "run", str(SCENE), "--out", str(run),
@@ -80,12 +83,12 @@ def measure(run, dx, settings):
 
 
 def row_of(case, states, eq4, wall):
-    dx, interface, freeze, pressure_term, yield_pressure = case
+    dx, interface, freeze, pressure_term, yield_pressure, continuity = case
     last = states[-1]
     effective, water = np.abs(last.effective_error()), np.abs(last.water_error())
     return {"dx_m": dx, "density_diffusion_interface": interface, "freeze_unyielded": freeze,
             "pressure_term": pressure_term, "yield_pressure": yield_pressure,
-            "time_s": round(last.time, 3),
+            "continuity": continuity, "time_s": round(last.time, 3),
             "sand_surface_shift_dx": last.sand_surface_shift / dx,
             "water_surface_shift_dx": last.water_surface_shift / dx,
             "largest_sand_surface_shift_dx": max(abs(s.sand_surface_shift) for s in states) / dx,
@@ -125,6 +128,7 @@ def main():
     parser.add_argument("--freeze", nargs="+", default=["on", "off"], choices=["on", "off"])
     parser.add_argument("--pressure-term", nargs="+", default=["monaghan"])
     parser.add_argument("--yield-pressure", nargs="+", default=["effective"])
+    parser.add_argument("--continuity", nargs="+", default=["mass"], choices=["mass", "volume"])
     parser.add_argument("--end-time", type=float, default=60.0)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--tag", default="", help="suffix of the CSV and PNG names")
@@ -132,7 +136,7 @@ def main():
                         help="measure a case's finished run directory instead of rerunning it")
     args = parser.parse_args()
     cases = list(itertools.product(args.dx, args.interface, args.freeze, args.pressure_term,
-                                   args.yield_pressure))
+                                   args.yield_pressure, args.continuity))
     with ThreadPoolExecutor(args.jobs) as pool:
         runs = list(pool.map(lambda c: run_case(*c, args.end_time, args.reuse), cases))
     rows, series = [], {}
