@@ -174,15 +174,13 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     adds the stress-divergence operator instead (a branch here stopped the vectorisation).
     diffusion_coef = delta h c [m^2/s]; interface = (phase, cross_phase_weight,
     hydrostatic_mix, colagrossi_weight, harmonic_weight, volume_continuity): the particles'
-    phases, w_ij of a
-    pair of two phases (1 or 0), the weight of rho_0,j in rho_0,ij (0 own reference, 0.5 pair
-    mean), the weight of the Colagrossi-Landrini pressure term (1) against Monaghan's (0) and
-    whether a pair of two phases takes the harmonic mean viscosity (1) or the arithmetic (0)
-    in the momentum and the k-epsilon diffusion, and whether the continuity equation takes
-    each neighbour's mass m_j (0, the paper's Eq. 1) or rho_i V_j (1; ``continuity_weight``),
-    module docstring; alpha: Monaghan artificial
-    viscosity (0 in the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and
-    contact_coef = D [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
+    phases, w_ij of a pair of two phases (1 or 0), the weight of rho_0,j in rho_0,ij (0 own
+    reference, 0.5 pair mean), the weight of the Colagrossi-Landrini pressure term (1) against
+    Monaghan's (0), whether a pair of two phases takes the harmonic mean viscosity (1) or the
+    arithmetic (0) in the momentum and the k-epsilon diffusion, and whether the continuity
+    equation takes each neighbour's mass m_j (0, the paper's Eq. 1) or rho_i V_j (1;
+    ``continuity_weight``), module docstring; alpha: Monaghan artificial viscosity (0 in
+    the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
     where the wall particle has one and along x_i - x_j where it is zero; wall_extra_nu
     [m^2/s] is added to nu_i + nu_j in each pair of particle i with a wall (the rough-wall
     function of ``wall_function``; zeros without it); with bed_weight = 1 a pair of two phases

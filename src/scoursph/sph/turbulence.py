@@ -95,9 +95,9 @@ def bed_flux_open(phase, conc, sediment_phase, bed_concentration):
     with a concentration (Eq. 3) of at least bed_concentration (c3 or c2 with
     ``bed_as_wall_above``; above any concentration with ``none``). A pair with a bed particle
     carries no flux and no share of <eps>, as a wall pair (module docstring)."""
-    if phase == sediment_phase and conc >= bed_concentration:
-        return 0.0
-    return 1.0
+    # branch-free, so that the force sweep's pair loop still vectorises
+    closed = (phase == sediment_phase) & (conc >= bed_concentration)
+    return 1.0 - 1.0 * closed
 
 
 @njit(inline="always", cache=True)
