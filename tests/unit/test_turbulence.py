@@ -139,3 +139,28 @@ def test_a_closed_bed_takes_no_k_from_the_layers_above(bed_as_wall):
         assert change_k > 1e-3 and change_eps > 1e-3
     else:
         assert change_k < 1e-12 and change_eps < 1e-12
+
+
+def test_water_beside_a_bed_wall_takes_its_distance_to_the_bed():
+    # with bed_as_wall_above c2 the top sand row (c = 0.67 > c2) is the bed's surface: over
+    # config/scenes/channel_sand_bed.yaml (dx = 12.5 mm, h = 1.5 dx) the first water row lies
+    # y = dx - dx/2 = dx/2 above it and the second 1.5 dx (the wall's rule: centre distance
+    # less dx/2); the fourth, 4 dx from the nearest bed particle, beyond 2h = 3 dx, is out of
+    # reach (1e300; the third lies on the support's edge, where round-off decides)
+    from scoursph.scene import load_scene
+    from scoursph.scene.initial import initial_columns
+    from scoursph.sph.model import Model, state_from_columns
+    from scoursph.sph.state import PHASE_WATER
+    dx = 0.0125
+    scene = load_scene("config/scenes/channel_sand_bed.yaml",
+                       ["gravity=[0.0, 0.0]", "turbulence.bed_as_wall_above=c2"])
+    s = state_from_columns(initial_columns(scene))
+    model = Model(scene, s.capacity)
+    model.initialise(s)
+    model.evaluate(s)
+    z, wall_y = s.live("z"), s.live("wall_y")
+    water = s.live("phase") == PHASE_WATER
+    for row, expected in ((0.5, 0.5 * dx), (1.5, 1.5 * dx), (3.5, 1.0e300)):
+        in_row = water & np.isclose(z, row * dx)
+        assert in_row.sum() == 32
+        assert np.allclose(wall_y[in_row], expected, rtol=1e-12)
