@@ -1,4 +1,5 @@
-"""Shared test helpers: repository paths and a runner for short scenes."""
+"""Shared test helpers: repository paths, a runner for short scenes and a scene's model at
+its initial state."""
 from pathlib import Path
 
 import pytest
@@ -24,3 +25,17 @@ def run_scene_file(name: str, out: Path, overrides=()) -> Path:
                         progress=False)
     assert summary.status == "complete", summary.message
     return out
+
+
+def model_at_start(name: str, overrides=()):
+    """The state and model of config/scenes/<name>.yaml (with overrides) at its initial
+    condition, initialised but not evaluated."""
+    from scoursph.scene import load_scene
+    from scoursph.scene.initial import initial_columns
+    from scoursph.sph.model import Model, state_from_columns
+
+    scene = load_scene(SCENES / f"{name}.yaml", list(overrides))
+    s = state_from_columns(initial_columns(scene))
+    model = Model(scene, s.capacity)
+    model.initialise(s)
+    return s, model

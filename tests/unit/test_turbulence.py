@@ -8,6 +8,8 @@ from scoursph.scene import scene_from_dict
 from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
 from scoursph.sph.forces import force_sweep
 
+from ..conftest import model_at_start
+
 C_EPS2 = 1.92
 K0, EPS0 = 1.0e-3, 1.0e-2    # [m^2/s^2], [m^2/s^3]: decay time k0/eps0 = 0.1 s
 
@@ -113,15 +115,9 @@ def test_a_closed_bed_takes_no_k_from_the_layers_above(bed_as_wall):
     # bed_as_wall_above c3 the bed is out of the sums of Eq. 2: those rates must be equal
     # to round-off (1e-12 of their scale); with the paper's form they must change (by more
     # than 1e-3 of their scale) where a kernel reaches the bed.
-    from scoursph.scene import load_scene
-    from scoursph.scene.initial import initial_columns
-    from scoursph.sph.model import Model, state_from_columns
     from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT
-    scene = load_scene("config/scenes/channel_sand_bed.yaml",
-                       ["gravity=[0.0, 0.0]", f"turbulence.bed_as_wall_above={bed_as_wall}"])
-    s = state_from_columns(initial_columns(scene))
-    model = Model(scene, s.capacity)
-    model.initialise(s)
+    s, model = model_at_start("channel_sand_bed", ["gravity=[0.0, 0.0]",
+                                                   f"turbulence.bed_as_wall_above={bed_as_wall}"])
     fluid = s.live("kind") == KIND_FLUID
     s.live("k")[fluid] *= 1.0 + s.live("z")[fluid] / 0.1     # a gradient towards the bed
     model.evaluate(s)
@@ -147,16 +143,10 @@ def test_water_beside_a_bed_wall_takes_its_distance_to_the_bed():
     # y = dx - dx/2 = dx/2 above it and the second 1.5 dx (the wall's rule: centre distance
     # less dx/2); the fourth, 4 dx from the nearest bed particle, beyond 2h = 3 dx, is out of
     # reach (1e300; the third lies on the support's edge, where round-off decides)
-    from scoursph.scene import load_scene
-    from scoursph.scene.initial import initial_columns
-    from scoursph.sph.model import Model, state_from_columns
     from scoursph.sph.state import PHASE_WATER
     dx = 0.0125
-    scene = load_scene("config/scenes/channel_sand_bed.yaml",
-                       ["gravity=[0.0, 0.0]", "turbulence.bed_as_wall_above=c2"])
-    s = state_from_columns(initial_columns(scene))
-    model = Model(scene, s.capacity)
-    model.initialise(s)
+    s, model = model_at_start("channel_sand_bed",
+                              ["gravity=[0.0, 0.0]", "turbulence.bed_as_wall_above=c2"])
     model.evaluate(s)
     z, wall_y = s.live("z"), s.live("wall_y")
     water = s.live("phase") == PHASE_WATER

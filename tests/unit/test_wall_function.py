@@ -11,6 +11,8 @@ from scoursph.sph.state import KIND_FLUID
 from scoursph.sph.turbulence import KARMAN
 from scoursph.sph.wall_function import pair_term_share
 
+from ..conftest import model_at_start
+
 DX, LENGTH, DEPTH = 0.0125, 0.4, 0.1
 ROUGHNESS = 0.0045        # k_s = 2.5 d50 of the paper's sand [m]
 FRICTION_VELOCITY = 0.054  # u* [m/s], rho u*^2 = 2.92 Pa
@@ -79,13 +81,9 @@ def test_the_sand_takes_the_stress_the_water_loses():
     # x-force per unit length on the water is -rho_w u*^2 within 2 % (the renormalization, as
     # for the wall), and the sand takes the opposite force to round-off (1e-9 of it; the
     # rigid bottom under the sand carries none: sand and ghost velocity are both at rest)
-    from scoursph.scene import load_scene
     from scoursph.sph.state import PHASE_SEDIMENT, PHASE_WATER
-    scene = load_scene("config/scenes/channel_sand_bed.yaml",
-                       ["gravity=[0.0, 0.0]", f"numerics.bed_roughness={ROUGHNESS}"])
-    s = state_from_columns(initial_columns(scene))
-    model = Model(scene, s.capacity)
-    model.initialise(s)
+    s, model = model_at_start("channel_sand_bed",
+                              ["gravity=[0.0, 0.0]", f"numerics.bed_roughness={ROUGHNESS}"])
     fluid = s.live("kind") == KIND_FLUID
     water = fluid & (s.live("phase") == PHASE_WATER)
     sand = fluid & (s.live("phase") == PHASE_SEDIMENT)

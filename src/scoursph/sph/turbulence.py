@@ -136,6 +136,15 @@ def turbulence_rates(k_i, eps_i, dudx, dudz, dwdx, dwdz, diffusion_k, diffusion_
 
 
 @njit(inline="always", cache=True)
+def surface_distance(nearest, h, dx_lattice):
+    """Distance y [m] to a boundary's surface from the centre distance ``nearest`` of its
+    nearest particle: nearest - dx/2, at least dx/2; 1e300 beyond the kernel's support 2h."""
+    if nearest < 2.0 * h:
+        return max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
+    return 1.0e300
+
+
+@njit(inline="always", cache=True)
 def wall_distance(i, x, z, neighbours, moving_count, count, period_x, h, dx_lattice):
     """Distance y of particle i to the nearest wall surface within 2h, the wall neighbour's
     centre distance minus dx/2 and at least dx/2 [m]; 1e300 if no wall particle is that near.
@@ -145,9 +154,7 @@ def wall_distance(i, x, z, neighbours, moving_count, count, period_x, h, dx_latt
     for m in range(moving_count[i], count[i]):
         dx, dz = pair_offset(x, z, i, neighbours[i, m], period_x)
         nearest = min(nearest, (dx * dx + dz * dz) ** 0.5)
-    if nearest < 2.0 * h:
-        return max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
-    return 1.0e300
+    return surface_distance(nearest, h, dx_lattice)
 
 
 @njit(inline="always", cache=True)
@@ -162,9 +169,7 @@ def bed_distance(i, x, z, neighbours, moving_count, period_x, h, dx_lattice, pha
         if bed_flux_open(phase[j], conc[j], sediment_phase, bed_concentration) == 0.0:
             dx, dz = pair_offset(x, z, i, j, period_x)
             nearest = min(nearest, (dx * dx + dz * dz) ** 0.5)
-    if nearest < 2.0 * h:
-        return max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
-    return 1.0e300
+    return surface_distance(nearest, h, dx_lattice)
 
 
 @njit(parallel=True, cache=True)

@@ -56,7 +56,7 @@ from numba import njit, prange
 
 from .kernel import wendland_c2_dw_over_r
 from .neighbours import pair_offset
-from .turbulence import KARMAN
+from .turbulence import KARMAN, surface_distance
 
 SMALLEST_LOG = 1.0    # floor of ln(30 y / k_s) [-]
 
@@ -97,9 +97,9 @@ def nearest_boundary(i, x, z, neighbours, start, stop, phase, skip_phase, period
         if r < nearest:
             nearest = r
             nearest_j = j
-    if nearest >= 2.0 * h:
+    y = surface_distance(nearest, h, dx_lattice)
+    if y > 1.0e299:
         return -1, 0.0, 0.0
-    y = max(nearest - 0.5 * dx_lattice, 0.5 * dx_lattice)
     return nearest_j, y, KARMAN / max(math.log(30.0 * y / roughness), SMALLEST_LOG)
 
 
