@@ -2,6 +2,7 @@
 
     python benchmarks/bed_at_rest.py [--dx 0.0125 0.01 0.005] [--interface same_phase ...]
         [--freeze on off] [--pressure-term monaghan ...] [--end-time 60] [--jobs 2]
+        [--set KEY=VALUE ... --tag _name]
 
 Runs config/scenes/sediment_bed_still_water.yaml once per combination (one thread each,
 ``--jobs`` at a time, run directories under results/verification/bed_at_rest/) and measures
@@ -47,14 +48,15 @@ def case_name(dx, interface, freeze, pressure_term, yield_pressure, continuity="
 
 
 def run_case(dx, interface, freeze, pressure_term, yield_pressure, continuity, end_time,
-             reuse=False):
-    run = OUT / "bed_at_rest" / case_name(dx, interface, freeze, pressure_term, yield_pressure,
-                                          continuity)
+             reuse=False, extra=(), tag=""):
+    run = OUT / "bed_at_rest" / (case_name(dx, interface, freeze, pressure_term, yield_pressure,
+                                           continuity) + tag)
     settings = [f"resolution.dx={dx}", f"output.end_time={end_time}", "output.interval=5",
                 f"numerics.density_diffusion_interface={interface}",
                 f"numerics.pressure_term={pressure_term}", f"numerics.continuity={continuity}",
                 f"materials.sand.yield_pressure={yield_pressure}",
-                f"materials.sand.freeze_unyielded={'true' if freeze == 'on' else 'false'}"]
+                f"materials.sand.freeze_unyielded={'true' if freeze == 'on' else 'false'}",
+                *extra]
     command = [sys.executable, "-m", "scoursph.cli", "run", str(SCENE), "--out", str(run),
                "--threads", "1", "--quiet"] + [a for s in settings for a in ("--set", s)]
     if reuse and (run / "particles.h5").exists():
@@ -131,14 +133,19 @@ def main():
     parser.add_argument("--continuity", nargs="+", default=["mass"], choices=["mass", "volume"])
     parser.add_argument("--end-time", type=float, default=60.0)
     parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--tag", default="", help="suffix of the CSV and PNG names")
+    parser.add_argument("--set", dest="extra", action="append", default=[],
+                        metavar="KEY=VALUE", help="a scene setting for every case (repeatable; "
+                        "give a --tag, which also names the run directories)")
+    parser.add_argument("--tag", default="",
+                        help="suffix of the CSV and PNG names and, with --set, the run directories")
     parser.add_argument("--reuse", action="store_true",
                         help="measure a case's finished run directory instead of rerunning it")
     args = parser.parse_args()
     cases = list(itertools.product(args.dx, args.interface, args.freeze, args.pressure_term,
                                    args.yield_pressure, args.continuity))
     with ThreadPoolExecutor(args.jobs) as pool:
-        runs = list(pool.map(lambda c: run_case(*c, args.end_time, args.reuse), cases))
+        runs = list(pool.map(lambda c: run_case(*c, args.end_time, args.reuse, args.extra,
+                                                args.tag if args.extra else ""), cases))
     rows, series = [], {}
     for case, (run, wall, settings) in zip(cases, runs):
         try:

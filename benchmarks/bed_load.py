@@ -54,6 +54,10 @@ VARIANTS = {
     # the defaults with the bed's log-law wall function, k_s = 2.5 d50 (sph/wall_function.py)
     "bed_log_law": ["numerics.interface_viscosity=harmonic",
                     "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045"],
+    # bed_log_law with the pair contact (numerics.pair_contact, sph/forces.py), as T21 runs it
+    "bed_log_law_pair_contact": ["numerics.interface_viscosity=harmonic",
+                                 "materials.sand.freeze_flow_test=shields",
+                                 "numerics.bed_roughness=0.0045", "numerics.pair_contact=0.01"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": ["numerics.interface_viscosity=harmonic",
                                      "materials.sand.freeze_flow_test=shields",

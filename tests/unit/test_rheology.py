@@ -128,7 +128,7 @@ def test_density_diffusion_ignores_the_reference_density_jump():
     args = (every_particle_moves, np.array([0, n]), x, z, zero, zero, zero, zero, zero, zero, rho,
             np.full(n, p0), mass, mass / rho, p0 / rho**2, rho - rho_ref, rho_ref,
             zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0,  # no walls: all moving
-            0.0, 0.0, c, coef, (phase, 1.0, 0.0, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, zero, zero, 0.0, *out, None)
+            0.0, 0.0, c, coef, (phase, 1.0, 0.0, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, 0.5 * dx, 0.0, zero, zero, zero, zero, 0.0, *out, None)
     force_sweep(*args)
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
     scale = 2 * coef * np.ptp(rho_ref) / h
@@ -151,7 +151,7 @@ def hydrostatic_interface_rates(interface_weights, dx=0.01, h=0.015, c=20.0, g=9
     force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zero, zero, zero, zero,
                 zero, zero, rho, p, mass, mass / rho, p / rho**2, rho - rho_ref, rho_ref,
                 zero, nb, cnt, cnt, h, 0.0, one, zero, zero, one, 0.0, True, 0.0, 0.0, -g,
-                c, coef, (phase, *interface_weights, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, zero, zero, 0.0,
+                c, coef, (phase, *interface_weights, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, 0.5 * dx, 0.0, zero, zero, zero, zero, 0.0,
                 *out, None)
     drho = out[2]                         # at rest only the diffusion term is non-zero
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
@@ -301,7 +301,7 @@ def interface_shear_acceleration(harmonic, nu_sed=1.0e-2, nu_water=1.0e-4, stres
     force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, u, zero, u, zero, u, zero,
                 rho_ref, zero, mass, mass / rho_ref, zero, zero, rho_ref, nu, nb, cnt, cnt, h,
                 0.0, one, zero, zero, one, 1.0, True, 0.0, 0.0, 0.0, 20.0, 0.0,
-                (phase, 0.0, 0.0, 0.0, float(harmonic), 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zero, zero, zero, zero, 0.0,
+                (phase, 0.0, 0.0, 0.0, float(harmonic), 0.0), 0.0, 0.0, 0.9 * dx, 0.0, 0.5 * dx, 0.0, zero, zero, zero, zero, 0.0,
                 *out, None)
     rows = (x > 4 * dx) & (x < 20 * dx) & (np.abs(z - z_interface) < 2 * h)
     return np.abs(out[0][rows]), stress / dx
@@ -349,7 +349,7 @@ def test_continuity_across_the_interface_gives_the_velocity_divergence(continuit
                 rho, zero, mass, mass / rho, zero, zero, rho_ref, zero, nb, cnt, cnt, h, 0.0,
                 one, zero, zero, one, 1.0, True, 0.0, 0.0, 0.0, c, 0.0,
                 (phase, 0.0, 0.0, 0.0, 0.0, float(continuity == "volume")), 0.0, 0.0, 0.9 * dx,
-                0.0, zero, zero, zero, zero, 0.0, *out, None)
+                0.0, 0.5 * dx, 0.0, zero, zero, zero, zero, 0.0, *out, None)
     error = out[2] / (-rho * 2 * a) - 1.0
     interior = (x > 4 * dx) & (x < 20 * dx) & (z > 4 * dx) & (z < 20 * dx)
     near = interior & (np.abs(z - 0.12) < 2 * h)

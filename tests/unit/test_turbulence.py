@@ -67,7 +67,7 @@ def test_diffusion_term_is_the_laplacian_for_constant_eddy_viscosity():
     force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zeros, zeros, zeros, zeros, zeros, zeros,
                 np.full(n, 1000.0), zeros, 1000.0 * volume, volume, zeros, zeros,
                 np.full(n, 1000.0), np.full(n, nu), nb, cnt, moving, h, length, ones, zeros,
-                zeros, ones, 1.0, True, 0.0, 0.0, 0.0, 20.0, 0.0, (kind, 1.0, 0.0, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, zeros,
+                zeros, ones, 1.0, True, 0.0, 0.0, 0.0, 20.0, 0.0, (kind, 1.0, 0.0, 0.0, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, 0.5 * dx, 0.0, zeros,
                 zeros, zeros, zeros, 0.0, *(np.zeros(n) for _ in range(5)), turbulence)
     interior = (z > 3 * dx) & (z < 9 * dx)       # full kernel support in z
     expected = -nu * (2 * np.pi / length) ** 2 * (k - 1.0)

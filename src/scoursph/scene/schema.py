@@ -224,6 +224,12 @@ SCENE_SCHEMA = {
                 "wall_pressure": {"enum": ["push_only", "extrapolated", "local"]},
                 "wall_repulsion": {"type": "number", "minimum": 0, "maximum": 1,
                                    "description": "wall contact force D / c^2 (0: off)"},
+                "pair_contact": {
+                    "type": "number", "minimum": 0, "maximum": 1,
+                    "description": "pair contact a_p dx / c^2 [-]: two moving particles "
+                                   "closer than dx / 2 push each other apart with up to a_p "
+                                   "(not in the paper; 0 = off; 0.01 with the mobile-bed "
+                                   "set); sph/forces.py"},
                 "wall_contact": {"enum": ["radial", "normal"],
                                  "description": "direction of the wall contact force: along "
                                                 "the pair (radial) or the wall normal"},
@@ -381,6 +387,7 @@ NUMERICS_DEFAULTS = {
     "wall_pressure": "push_only",
     "wall_repulsion": 0.01,
     "wall_contact": "normal",
+    "pair_contact": 0.0,
     "renormalization": True,
     "sort_every": 20,
     "dt_collapse_fraction": 0.01,

@@ -52,6 +52,19 @@ sank 1.3 dx below the bed surface under the roller, and one reached a density de
 94 %). D = 0.01 c^2 is the square of the velocity scale at Mach 0.1, Monaghan's choice
 (numerics.wall_repulsion; 0 switches it off).
 
+Pair contact (numerics.pair_contact; not in the paper, 0 = off): two moving particles closer
+than r_p = PAIR_CONTACT_RADIUS_IN_DX dx push each other apart with
+    a_i = a_p 2 m_j / (m_i + m_j) (1 - r / r_p) (x_i - x_j) / r,   a_p = pair_contact c^2 / dx,
+equal and opposite forces m_i a_i = -m_j a_j (momentum exact), bounded as r -> 0. The kernel
+gradient of the pressure term vanishes at r = 0 (Wendland C2: dW/dr ~ r), and a density
+integrated by the continuity equation does not see two particles on one point, so nothing
+else in the scheme separates a pair that has come together: in T21 clumps of 2-9 water
+particles on one point sink into the bed and stay (docs/t21_scour.md, "Clumped particles").
+A lattice has no pair closer than dx, and a flow compressed by the weak compressibility's 1 %
+none closer than 0.99 dx, so the contact is exactly zero wherever particles keep their
+spacing. a_p = 0.01 c^2 / dx is 320 m/s^2 at c = 20 m/s, dx = 12.5 mm: its time-step limit
+0.25 (h / a_p)^1/2 is 10 times the acoustic one at h = 1.5 dx.
+
 Density diffusion ("delta-SPH", Molteni & Colagrossi 2009, Comput. Phys. Commun. 180:861,
 with the hydrostatic correction of Fourtakas et al. 2019, Comput. Fluids 190:346):
     + delta h c sum_j w_ij 2 (rho'_j - rho'_i - rho_ij^H) (x_j - x_i) . grad W_ij / (r_ij^2 + 0.01 h^2) V_j
@@ -101,6 +114,7 @@ from .turbulence import (bed_distance, bed_flux_open, diffusion_weight, turbulen
                          wall_distance)
 
 CONTACT_RADIUS_IN_DX = 0.9     # r0 of the wall contact force, in lattice spacings
+PAIR_CONTACT_RADIUS_IN_DX = 0.5    # r_p of the pair contact, in lattice spacings
 # numerics.density_diffusion_interface -> (w_ij of a pair of two phases, weight of rho_0,j in
 # the pair's hydrostatic reference density), module docstring
 INTERFACE_WEIGHTS = {"same_phase": (0.0, 0.0), "pair_mean": (1.0, 0.5),
@@ -150,13 +164,23 @@ def continuity_weight(mass_j, rho_i, volume_j, volume_continuity):
     return mass_j + volume_continuity * (rho_i * volume_j - mass_j)
 
 
+@njit(inline="always", cache=True)
+def pair_contact(r, radius, coefficient, mass_i, mass_j):
+    """The pair contact's acceleration of particle i per metre of x_i - x_j [1/s^2]:
+    a_i = coefficient 2 m_j / (m_i + m_j) (1 - r / radius) (x_i - x_j) / r for r < radius,
+    zero beyond (module docstring). Branch-free: the overlap is clamped at zero, and a pair at
+    one point (r = 0, direction undefined) gets no push."""
+    overlap = max(radius - r, 0.0) / radius
+    return coefficient * 2.0 * mass_j / (mass_i + mass_j) * overlap / max(r, 1.0e-12 * radius)
+
+
 @njit(parallel=True, cache=True, fastmath=True)
 def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
                 volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
-                interface, alpha, xsph_coef, contact_radius, contact_coef, wall_nx, wall_nz,
-                wall_extra_nu, bed_nu, bed_weight, ax, az, drho, xsph_u, xsph_w, turbulence):
+                interface, alpha, xsph_coef, contact_radius, contact_coef, pair_contact_radius,
+                pair_contact_coef, wall_nx, wall_nz, wall_extra_nu, bed_nu, bed_weight, ax, az, drho, xsph_u, xsph_w, turbulence):
     """Rates of change of the non-wall particles ``moving_ids`` (paper's method), and with
     ``turbulence`` those of k and epsilon (Eq. 2).
 
@@ -181,7 +205,9 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     equation takes each neighbour's mass m_j (0, the paper's Eq. 1) or rho_i V_j (1;
     ``continuity_weight``), module docstring; alpha: Monaghan artificial viscosity (0 in
     the paper's method); xsph_coef = phi_v [-]; contact_radius = r0 [m] and contact_coef = D [m^2/s^2] of the wall contact force, which pushes along the wall normal (wall_nx, wall_nz)
-    where the wall particle has one and along x_i - x_j where it is zero; wall_extra_nu
+    where the wall particle has one and along x_i - x_j where it is zero;
+    pair_contact_radius = r_p [m] and pair_contact_coef = a_p [m/s^2] of the pair contact
+    between moving particles (``pair_contact``; a_p = 0: off); wall_extra_nu
     [m^2/s] is added to nu_i + nu_j in each pair of particle i with a wall (the rough-wall
     function of ``wall_function``; zeros without it); with bed_weight = 1 a pair of two phases
     takes bed_nu_i + bed_nu_j as its viscosity (the bed function of ``wall_function``: one of
@@ -241,6 +267,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
             inv_rho_i = 1.0 / rho_i
             inv_rho_i2 = inv_rho_i * inv_rho_i
             wall_side_i = (max(p_i, 0.0) if walls_only_push else p_i) * inv_rho_i2
+            mass_i = mass[i]
             acc_x = 0.0
             acc_z = 0.0
             rate = 0.0
@@ -278,8 +305,9 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 laplacian = laplacian_weight * viscous_coefficient(
                     mass_j, inv_rho_mean, nu_sum, a11, a12, a21, a22,
                     m11[j], m12[j], m21[j], m22[j], dx, dz, gx, gz, inv_r2)
-                acc_x += laplacian * du - pressure * gx
-                acc_z += laplacian * dw - pressure * gz
+                contact = pair_contact(r, pair_contact_radius, pair_contact_coef, mass_i, mass_j)
+                acc_x += laplacian * du - pressure * gx + contact * dx
+                acc_z += laplacian * dw - pressure * gz + contact * dz
                 # density diffusion with the hydrostatic correction, and XSPH
                 pair_rho_ref = rho_ref_i + hydrostatic_mix * (rho_ref[j] - rho_ref_i)
                 hydrostatic = pair_rho_ref * inv_c2 * -(gravity_x * dx + gravity_z * dz)

@@ -139,6 +139,8 @@ class Model:
         self.stress_divergence = self.numerics["viscous_operator"] == "stress_divergence"
         self.contact_radius = forces.CONTACT_RADIUS_IN_DX * scene.dx
         self.contact_coef = self.numerics["wall_repulsion"] * self.sound_speed ** 2
+        self.pair_contact_radius = forces.PAIR_CONTACT_RADIUS_IN_DX * scene.dx
+        self.pair_contact_coef = self.numerics["pair_contact"] * self.sound_speed ** 2 / scene.dx
         self.walls_only_push = self.numerics["wall_pressure"] in ("push_only", "local")
         self.local_wall = 1.0 if self.numerics["wall_pressure"] == "local" else 0.0
         self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
@@ -327,7 +329,8 @@ class Model:
                            (s.phase, *self.interface_weights, self.colagrossi_weight,
                             self.harmonic_weight, self.volume_continuity),
                            self.numerics["artificial_viscosity"], self.numerics["xsph"],
-                           self.contact_radius, self.contact_coef, s.wall_nx, s.wall_nz,
+                           self.contact_radius, self.contact_coef, self.pair_contact_radius,
+                           self.pair_contact_coef, s.wall_nx, s.wall_nz,
                            self.wall_extra_nu, self.bed_nu, float(self.bed_roughness > 0.0),
                            s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, terms)
         if self.stress_divergence:
