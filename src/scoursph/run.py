@@ -114,6 +114,7 @@ class Recorder:
 
     def __init__(self, scene: Scene):
         self.h = scene.h
+        self.dx = scene.dx
         bed = scene.output.get("bed")
         probes = scene.output.get("probes")
         self.bed_interval = float(bed["interval"]) if bed else math.inf
@@ -144,7 +145,8 @@ class Recorder:
         material = s.kind[:n] != KIND_WALL
         x, z = s.x[:n][material], s.z[:n][material]
         volume = s.mass[:n][material] / s.rho[:n][material]
-        z_b = bed_from_particles(x, z, volume, s.phase[:n][material], self.h, self.grid)
+        z_b = bed_from_particles(x, z, volume, s.phase[:n][material], self.h, self.grid,
+                                 dx=self.dx)
         r = self.records
         r.add_bed(t, z_b, scour_metrics_or_nan(r.bed_x, z_b, r.z_ref, r.x_origin))
 

@@ -30,12 +30,19 @@ def bed_profile(grid: xr.Dataset, level: float = 0.5) -> xr.DataArray:
 
 
 MIN_MATERIAL_SUM = 0.1    # kernel sum below which a node counts as air [-]
+# the thinnest sediment layer that counts as bed [particle spacings]: a clump of sand
+# particles carried in the water fills a patch of 1-3 dx after smoothing (9 on one point:
+# under 3 dx; a 3 x 3 block on the lattice: 3 dx, counted), and the topmost crossing took its
+# top as the bed (+78 mm at x = 0.3 m at 5 s in T21, docs/t21_scour.md)
+MIN_BED_THICKNESS_IN_DX = 3.0
 
 
 def bed_from_particles(x, z, volume, phase, h: float, grid: GridSpec,
-                       level: float = 0.5) -> np.ndarray:
+                       level: float = 0.5, dx: float | None = None) -> np.ndarray:
     """z_b(x) [m] on the columns of ``grid`` straight from particles (walls left out by the
-    caller): where the sediment share of the material, S_sediment / S, crosses ``level``.
+    caller): where the sediment share of the material, S_sediment / S, crosses ``level``, at
+    the top of a layer at least MIN_BED_THICKNESS_IN_DX dx thick (or one that starts at the
+    grid's bottom) when the particle spacing dx [m] is given, else at the topmost crossing.
     Against a wall (the sill face) the kernel sum S falls below 1 and the fraction of
     ``bed_profile``, S_sediment / max(S, 1), would put the bed too low there."""
     grid_ds = interpolate_to_grid(x, z, volume, {}, h, grid, phase=phase)
@@ -43,7 +50,14 @@ def bed_from_particles(x, z, volume, phase, h: float, grid: GridSpec,
     share = np.where(kernel_sum > MIN_MATERIAL_SUM,
                      grid_ds["fraction_sediment"].values * np.maximum(kernel_sum, 1.0)
                      / np.maximum(kernel_sum, MIN_MATERIAL_SUM), 0.0)
-    return crossing_height(share, grid.z, level)
+    return crossing_height(share, grid.z, level, _min_run(dx, grid.z))
+
+
+def _min_run(dx, z) -> int:
+    """The nodes of a MIN_BED_THICKNESS_IN_DX dx layer on the node heights z; 1 without dx."""
+    if dx is None:
+        return 1
+    return max(1, int(round(MIN_BED_THICKNESS_IN_DX * dx / float(z[1] - z[0]))))
 
 
 def scour_metrics_or_nan(x, z_b, z_ref, x_origin: float = 0.0) -> dict:

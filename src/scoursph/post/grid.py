@@ -298,12 +298,17 @@ def load_grid(path) -> xr.Dataset:
         return ds.load()
 
 
-def crossing_height(fraction: np.ndarray, z: np.ndarray, level: float = 0.5) -> np.ndarray:
-    """Per column x, the height [m] of the topmost upward crossing of ``level`` by ``fraction``.
+def crossing_height(fraction: np.ndarray, z: np.ndarray, level: float = 0.5,
+                    min_run: int = 1) -> np.ndarray:
+    """Per column x, the height [m] of the topmost upward crossing of ``level`` by ``fraction``
+    that tops a run of at least ``min_run`` consecutive nodes at or above the level (a run that
+    starts at the bottom node counts whatever its length).
 
     fraction has dims (z, x). Each column is scanned from the top down to the first node with
-    fraction >= level; the height is interpolated linearly between that node and the one above
-    (NaN counts as 0 there). NaN where no node reaches the level; the top node's z if it does.
+    fraction >= level that tops such a run; the height is interpolated linearly between that
+    node and the one above (NaN counts as 0 there). NaN where no node reaches the level; the top
+    node's z if it does. With min_run > 1 a thinner patch above the layer below it (a clump of
+    sediment carried in the water, for the bed surface) is passed over.
     """
     fraction = np.asarray(fraction, dtype=np.float64)
     z = np.asarray(z, dtype=np.float64)
@@ -312,16 +317,31 @@ def crossing_height(fraction: np.ndarray, z: np.ndarray, level: float = 0.5) -> 
                          f"got shape {fraction.shape}")
     if np.any(np.diff(z) <= 0.0):
         raise ValueError("z must be strictly increasing")
+    if min_run < 1:
+        raise ValueError(f"min_run must be >= 1 node, got {min_run}")
     filled = np.nan_to_num(fraction, nan=0.0) >= level
     heights = np.full(fraction.shape[1], np.nan)
     for ix in range(fraction.shape[1]):
-        rows = np.nonzero(filled[:, ix])[0]
-        if rows.size == 0:
+        top = _top_of_run(filled[:, ix], min_run)
+        if top < 0:
             continue
-        top = rows[-1]
         if top == z.shape[0] - 1:
             heights[ix] = z[top]
             continue
         f_in, f_out = fraction[top, ix], np.nan_to_num(fraction[top + 1, ix], nan=0.0)
         heights[ix] = z[top] + (f_in - level) / (f_in - f_out) * (z[top + 1] - z[top])
     return heights
+
+
+def _top_of_run(filled: np.ndarray, min_run: int) -> int:
+    """The index of the topmost node of the topmost run of ``filled`` (bottom first) that is
+    at least min_run nodes long or starts at node 0; -1 if there is none."""
+    rows = np.nonzero(filled)[0]
+    if rows.size == 0:
+        return -1
+    # runs of consecutive indices: split where the gap is more than one node
+    runs = np.split(rows, np.nonzero(np.diff(rows) > 1)[0] + 1)
+    for run in reversed(runs):
+        if run.size >= min_run or run[0] == 0:
+            return int(run[-1])
+    return -1

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from scoursph.post.bed import bed_profile, scour_metrics, scour_time_series
+from scoursph.post.bed import bed_from_particles, bed_profile, scour_metrics, scour_time_series
 from scoursph.post.grid import GridSpec, interpolate_to_grid
 
 
@@ -18,6 +18,27 @@ def test_bed_of_a_two_phase_particle_set_is_recovered_within_half_a_spacing(latt
     # The interface of a particle set is known to within its spacing: dx/2 (measured 0.26 dx).
     np.testing.assert_allclose(profile.values, z_bed(grid.x), atol=0.5 * dx)
     assert float(profile["time"]) == 3.0
+
+
+def test_the_bed_record_passes_over_a_sand_clump_carried_in_the_water(lattice):
+    dx = 0.01
+    x, z, v = lattice(dx, 0.4, 0.3)
+    phase = (z < 0.1).astype(np.int8)       # a flat bed, its surface at z = 0.1 m
+    # a clump of nine sand particles on one point, 8 dx above the bed at x = 0.2 m
+    clump = np.argmin(np.hypot(x - 0.205, z - 0.185))
+    x = np.concatenate([x, np.full(8, x[clump])])
+    z = np.concatenate([z, np.full(8, z[clump])])
+    v = np.concatenate([v, np.full(8, v[clump])])
+    phase = np.concatenate([phase, np.ones(8, np.int8)])
+    phase[clump] = 1
+    grid = GridSpec.from_spacing(0.05, 0.35, 0.0, 0.3, 0.5 * dx)
+    topmost = bed_from_particles(x, z, v, phase, 1.5 * dx, grid)
+    layer = bed_from_particles(x, z, v, phase, 1.5 * dx, grid, dx=dx)
+    above = np.abs(grid.x - 0.205) < 0.5 * dx
+    # the topmost crossing takes the clump as bed; the 3 dx layer rule finds the flat bed,
+    # within dx / 2 as the interface of a particle set (test above)
+    assert np.all(topmost[above] > 0.15)
+    np.testing.assert_allclose(layer, 0.1, atol=0.5 * dx)
 
 
 def triangle_hole(x):

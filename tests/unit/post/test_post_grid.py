@@ -110,6 +110,22 @@ def test_crossing_height_interpolates_linearly_from_the_top():
     np.testing.assert_allclose(crossing_height(fraction, z), [1.5, 1.5, np.nan], rtol=1e-15)
 
 
+def test_crossing_height_passes_over_a_patch_thinner_than_min_run():
+    z = np.arange(10.0)
+    column = np.zeros(10)
+    column[:4] = 1.0          # the layer: nodes 0-3, from the bottom
+    column[6:8] = 1.0         # a patch of two nodes above it (a clump in the water)
+    fraction = np.stack([column, column], axis=1)
+    fraction[:, 1] = 0.0
+    fraction[6:9, 1] = 1.0    # column 1: a patch of three nodes, no layer from the bottom
+    # min_run 1: the patch's top, 7.5 (hand-computed: between 1.0 at 7 and 0.0 at 8);
+    # min_run 3: column 0 the layer's top 3.5, column 1 its three-node patch, 8.5
+    np.testing.assert_allclose(crossing_height(fraction, z), [7.5, 8.5], rtol=1e-15)
+    np.testing.assert_allclose(crossing_height(fraction, z, min_run=3), [3.5, 8.5], rtol=1e-15)
+    np.testing.assert_allclose(crossing_height(fraction, z, min_run=4), [3.5, np.nan],
+                               rtol=1e-15)
+
+
 def snapshot_dataset(x, z, v, kind, phase):
     n = x.size
     rho = np.full(n, 1000.0)
