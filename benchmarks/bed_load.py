@@ -58,6 +58,12 @@ VARIANTS = {
     "bed_log_law_pair_contact": ["numerics.interface_viscosity=harmonic",
                                  "materials.sand.freeze_flow_test=shields",
                                  "numerics.bed_roughness=0.0045", "numerics.pair_contact=0.01"],
+    # bed_log_law_pair_contact with the multiphase pair of the pressure term and continuity
+    # (Colagrossi & Landrini 2003: (p_i + p_j)/(rho_i rho_j) with rho_i V_j), as T21 runs it
+    "multiphase": ["numerics.interface_viscosity=harmonic",
+                   "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045",
+                   "numerics.pair_contact=0.01", "numerics.pressure_term=colagrossi_landrini",
+                   "numerics.continuity=volume"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": ["numerics.interface_viscosity=harmonic",
                                      "materials.sand.freeze_flow_test=shields",

@@ -358,3 +358,40 @@ def test_continuity_across_the_interface_gives_the_velocity_divergence(continuit
         assert np.abs(error[near]).max() < 0.01
     else:
         assert np.abs(error[near]).max() > 0.2
+
+
+@pytest.mark.parametrize("pressure_term", ["monaghan", "colagrossi_landrini"])
+def test_a_water_particle_in_the_bed_feels_its_buoyancy_with_the_multiphase_pressure_term(
+        pressure_term):
+    # one water particle among sand at rest under the mixture's hydrostatic pressure
+    # p = rho_b g (top - z): Archimedes gives it a net acceleration (rho_b / rho_w - 1) g
+    # upward. The Colagrossi-Landrini term, -(1/rho_i) sum_j V_j (p_i + p_j) grad W, gives
+    # grad p / rho_w; the paper's Monaghan term, sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W,
+    # weights the neighbours' pressure by 1/rho_j and gives grad p / rho_b: the water
+    # particle floats in the bed with no net force. Tolerance 3 % of g: the lattice sum of
+    # the raw Wendland gradient (0.3 %, test above) and the sand's compression (p / c^2).
+    dx, h, c, g = 0.01, 0.015, 20.0, 9.81
+    x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
+    phase = np.ones_like(phase)
+    water = np.argmin(np.hypot(x - 0.125, z - 0.125))
+    phase[water] = 0
+    rho_ref = np.where(phase == 1, 1990.0, 1000.0)
+    n = len(x)
+    top = 0.24
+    p = 1990.0 * g * (top - z)
+    rho = rho_ref + p / c**2
+    mass = rho * dx * dx
+    zero, one = np.zeros(n), np.ones(n)
+    out = [np.zeros(n) for _ in range(5)]
+    colagrossi = float(pressure_term == "colagrossi_landrini")
+    force_sweep(np.arange(n, dtype=np.uint32), np.array([0, n]), x, z, zero, zero, zero, zero,
+                zero, zero, rho, p, mass, mass / rho, p / rho**2, rho - rho_ref, rho_ref, zero,
+                nb, cnt, cnt, h, 0.0, one, zero, zero, one, 1.0, True, 0.0, 0.0, -g, c, 0.0,
+                (phase, 0.0, 0.0, colagrossi, 0.0, 0.0), 0.0, 0.0, 0.9 * dx, 0.0, 0.5 * dx,
+                0.0, zero, zero, zero, zero, 0.0, *out, None)
+    a_z = out[1][water]
+    buoyancy = (1990.0 / 1000.0 - 1.0) * g
+    if pressure_term == "colagrossi_landrini":
+        assert abs(a_z - buoyancy) < 0.03 * g
+    else:
+        assert abs(a_z) < 0.03 * g
