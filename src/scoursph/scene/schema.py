@@ -81,6 +81,12 @@ MATERIAL = {
                                         "state they had at rest and act only as neighbours "
                                         "(sph/resting_sediment.py); a speed option, not in "
                                         "the paper"},
+        "density_rule": {"enum": ["continuity", "summation"], "default": "continuity",
+                         "description": "the sediment particles' density: integrated by the "
+                                        "continuity equation (the paper's Eq. 1), or from "
+                                        "their number density, rho = m sigma / (sigma_0 dx^2), "
+                                        "which sees a packing of the bed "
+                                        "(sph/summation_density.py; not in the paper)"},
     },
 }
 

@@ -3,6 +3,8 @@
 Built by ``model.build_components`` for a scene with a sediment material; its hooks run in the
 model's evaluation (``rheology`` holds the compiled sweeps and the equations):
 
+    after_neighbours, end_of_step: with density_rule summation, the sediment's density
+                    from its number density (``summation_density``)
     save_step_start: pore pressure under the local free surface (``pore_pressure``), or the
                     skeleton pressure from the depth below the bed surface (``bed_depth``)
     geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
@@ -20,6 +22,7 @@ from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, ParticleState
+from .summation_density import lattice_number_density, summation_density
 from .turbulence import model_constants
 
 
@@ -85,6 +88,23 @@ class GranularPhase:
         self.flow_stress = np.zeros(0)
         self.surface_depth = np.zeros(0)
         self.frozen_count = 0
+        # density_rule summation: the sediment's density from its number density, set after
+        # each neighbour search, before the equation of state (``summation_density``)
+        if prm["density_rule"] == "summation":
+            self.lattice_density = lattice_number_density(scene.dx, scene.h)
+            self.dx = scene.dx
+            self.after_neighbours = self._density_from_number_density
+            # and at the step's end, so that the state's density (the integrator's start, the
+            # health check, the snapshots) is that of the particles' final positions
+            self.end_of_step = self._density_from_number_density
+
+    def _density_from_number_density(self, model, s) -> None:
+        """rho of the moving sediment particles from their number density (resting ones keep
+        theirs, as every other part of their state)."""
+        ids = model.moving_ids
+        ids = ids[(s.phase[ids] == PHASE_SEDIMENT) & (s.kind[ids] == KIND_FLUID)]
+        summation_density(ids, s.x, s.z, s.mass, s.rho_ref, model.neighbours, model.count, model.h,
+                          model.period_x, self.lattice_density, self.dx, s.rho)
 
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:

@@ -3,7 +3,8 @@
 ``Model.evaluate`` computes the rates of change of the current state; ``Model.step`` advances
 one time step with the two-stage integrator. Both read top to bottom as the algorithm:
 
-    neighbour list -> equation of state -> walls
+    neighbour list -> [component work on the new list: the sediment's summation density]
+    -> equation of state -> walls
     -> geometry sweep (M_i, grad v; [the concentration of Eq. 3])
     -> [component work after geometry]
     -> viscosity (molecular, then each component: eddy viscosity, granular blend)
@@ -14,7 +15,8 @@ A model holds only what its scene needs: optional physics are *components* (obje
 hooks below) built from the scene by ``build_components``; a scene that declares no turbulence
 has no turbulence component and runs no k-epsilon work at all.
 
-Component hooks (all optional): ``initialise(model, s)``, ``after_geometry(model, s)``,
+Component hooks (all optional): ``initialise(model, s)``, ``after_neighbours(model, s)``,
+``after_geometry(model, s)``,
 ``viscosity(model, s)``, ``after_forces(model, s)``, ``save_step_start(model, s)``,
 ``advance(model, s, fraction_dt)``, ``end_of_step(model, s)`` (add or remove particles),
 ``log_fields(model, s) -> dict``.
@@ -269,6 +271,8 @@ class Model:
     def evaluate(self, s: ParticleState) -> None:
         """Rates of change a, D rho/Dt and the XSPH velocity of the current state."""
         self.find_neighbours(s)
+        for hook in self._hooks("after_neighbours"):
+            hook(self, s)
         self.sweep_walls(s)
         self.sweep_geometry(s)
         for hook in self._hooks("after_geometry"):
