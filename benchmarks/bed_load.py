@@ -64,6 +64,12 @@ VARIANTS = {
                    "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045",
                    "numerics.pair_contact=0.01", "numerics.pressure_term=colagrossi_landrini",
                    "numerics.continuity=volume"],
+    # multiphase with the sand's density from its number density (sph/summation_density.py)
+    "multiphase_summation": ["numerics.interface_viscosity=harmonic",
+                             "materials.sand.freeze_flow_test=shields",
+                             "numerics.bed_roughness=0.0045", "numerics.pair_contact=0.01",
+                             "numerics.pressure_term=colagrossi_landrini",
+                             "numerics.continuity=volume", "materials.sand.density_rule=summation"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": ["numerics.interface_viscosity=harmonic",
                                      "materials.sand.freeze_flow_test=shields",
