@@ -13,7 +13,9 @@ description: >
   h2 = 0.056 m above the original bed (paper Sect. 3.1). Values the paper does not give are
   marked "chosen" with their reason. No constant is tuned towards the measured scour.
 domain: {x_min: -0.15, x_max: 1.35, z_min: -0.26, z_max: 0.34}   # 1.2 m x 0.6 m plus buffers and walls
-gravity: [0.0, -9.81]
+# the bed slope S0 = 0.0086 (paper Sect. 3.1) as a tilted gravity, g (sin theta, -cos theta),
+# tan theta = S0 (as t21_rigid_flat_bed.yaml; docs/t21_scour.md, "The channel's hydraulics")
+gravity: [0.08436, -9.80964]
 resolution: {dx: 0.01, h_over_dx: 1.5}     # the paper: dx = 2 mm, h/dx = 1.5 (config/paper.yaml)
 # chosen: the fastest water is the jet falling from the crest into the hole,
 # sqrt(U_c^2 + 2 g (z_s + h2)) = 1.8 m/s; 2 m/s at Mach 0.1 gives c = 20 m/s, so that the
@@ -26,16 +28,20 @@ materials:
   # loose uniform sand; not given), so the saturated bulk density is
   # (1 - n) 2650 + n 1000 = 1990 kg/m^3. The pressure in Eq. 4 is the effective pressure,
   # the pore water hydrostatic below the water pressure on the bed (sph/pore_pressure.py)
-  # The scene keeps the earlier bed options (yield_pressure: effective and the strain-rate
-  # freezing test here; numerics.density_diffusion_interface: own_reference and the
-  # arithmetic pair viscosity below), the flat gravity and the zero-gradient outlet, with
-  # which the default profile was measured. The mobile-bed defaults with the bed slope and
-  # the depth-holding outlet are the set
-  #   --set materials.sand.yield_pressure=bed_depth --set materials.sand.freeze_flow_test=shields
-  #   --set numerics.density_diffusion_interface=same_phase --set numerics.interface_viscosity=harmonic
-  #   --set "gravity=[0.08436, -9.80964]"
-  #   --set inflow.0.regulation=net_discharge --set outflow.0.velocity=hold_depth
-  # (docs/t21_scour.md, "The Shields surface test in T21": what it gives over 0-180 s)
+  # The bed options (none in the paper; each fixed on a benchmark with a known answer, the
+  # paper's forms selectable with --set): Eq. 4 takes the submerged weight of the bed above
+  # (yield_pressure: bed_depth; a bed at rest); the surface layer is held while the water's
+  # stress on it is below the Shields stress (freeze_flow_test: shields; bed load in a
+  # periodic channel); the sand's density comes from its number density (density_rule:
+  # summation), so that a packing of the bed meets a pressure (the integrated density let
+  # T21's top rows pack to Shepard sums of 1.3-1.6; a bed at rest stays); with the numerics
+  # below (docs/granular.md, docs/t21_scour.md, "Keeping water and sand apart"). The scene
+  # before them: --set materials.sand.yield_pressure=effective
+  #   --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
+  #   --set numerics.density_diffusion_interface=own_reference --set numerics.interface_viscosity=arithmetic
+  #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
+  #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
+  #   --set inflow.0.regulation=none --set outflow.0.velocity=zero_gradient
   # chosen (speed, not physics): the frozen bed whose neighbours are all frozen is left out
   # of the step (skip_resting, sph/resting_sediment.py): 2.2x / 1.6x the steps per second at
   # dx = 12.5 mm on 1 / 2 threads; over 0-20 s the bed and z_s differ as much as two runs
@@ -43,7 +49,8 @@ materials:
   # (docs/granular.md, "Resting sediment")
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
-         yield_pressure: effective, freeze_flow_test: strain_rate, skip_resting: true}
+         yield_pressure: bed_depth, freeze_flow_test: shields, density_rule: summation,
+         skip_resting: true}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
@@ -56,19 +63,28 @@ walls:
   # end sill crest, 0.15 m long, carries the outflow buffer
   - {polyline: [[-0.15, 0.0], [0.0, 0.0], [0.0, -0.2], [1.2, -0.2], [1.2, 0.0], [1.35, 0.0]]}
 inflow:
-  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686}
+  # net_discharge: the entering particles regulated so that created minus backflow is q
+  - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686, regulation: net_discharge}
 outflow:
   # chosen: the outflow buffer over the end sill; sediment carried over it leaves and is
   # counted (removed_sediment_mass_kg_per_m in log.jsonl)
-  - {x: 1.2, bed: 0.0, depth: 0.056}
+  # hold_depth: the buffer's velocity driven by its depth against h2, as a tailgate
+  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
 turbulence:
   model: k_epsilon
   velocity_scale: 0.686          # U_c
   length_scale: 0.00336          # 0.07 h_c, the inflow mixing length
   initial_intensity: 0.01        # the paper: 1 % at the inlet
   max_mixing_length: 0.0574      # kappa h_s: the log-layer length at the surface over the hole
-numerics: {wall_slip: no_slip, density_diffusion_interface: own_reference,
-           interface_viscosity: arithmetic}
+# chosen (none in the paper): the rough-wall log-law wall function on the walls and on the
+# bed, k_s = 2.5 d50 = 4.5 mm (sph/wall_function.py); the multiphase pair of the pressure term
+# and continuity (Colagrossi & Landrini 2003), which gives a water particle in the bed its
+# buoyancy (the paper's pair lets it float there and sink with the bed); the pair contact,
+# which ends the clumps of particles on one point (docs/granular.md, "The multiphase pair";
+# docs/t21_scour.md, "Keeping water and sand apart")
+numerics: {wall_slip: no_slip, density_diffusion_interface: same_phase,
+           interface_viscosity: harmonic, wall_roughness: 0.0045, bed_roughness: 0.0045,
+           pressure_term: colagrossi_landrini, continuity: volume, pair_contact: 0.01}
 output:
   end_time: 180.0
   interval: 1.0
