@@ -39,6 +39,11 @@ from scoursph.post import channel
 
 # the paper's choices: the arithmetic pair of Eq. 2, freezing above c2 by the strain rate
 PAPER = ["numerics.interface_viscosity=arithmetic", "materials.sand.freeze_flow_test=strain_rate"]
+# the defaults: the harmonic pair and the Shields test of the surface layer
+DEFAULTS = ["numerics.interface_viscosity=harmonic", "materials.sand.freeze_flow_test=shields"]
+BED_LOG_LAW = DEFAULTS + ["numerics.bed_roughness=0.0045"]
+CONTACT = ["numerics.pair_contact=0.01"]
+MULTIPHASE = ["numerics.pressure_term=colagrossi_landrini", "numerics.continuity=volume"]
 VARIANTS = {
     "paper": PAPER,
     "no_freezing": PAPER + ["materials.sand.freeze_unyielded=false"],
@@ -46,34 +51,21 @@ VARIANTS = {
     "bed_depth_pressure": PAPER + ["materials.sand.yield_pressure=bed_depth"],
     "harmonic": ["numerics.interface_viscosity=harmonic",
                  "materials.sand.freeze_flow_test=strain_rate"],
-    "harmonic_shields": ["numerics.interface_viscosity=harmonic",      # the defaults
-                         "materials.sand.freeze_flow_test=shields"],
-    "harmonic_shields_shifting": ["numerics.interface_viscosity=harmonic",
-                                  "materials.sand.freeze_flow_test=shields",
-                                  "numerics.particle_shifting=4"],
+    "harmonic_shields": DEFAULTS,
+    "harmonic_shields_shifting": DEFAULTS + ["numerics.particle_shifting=4"],
     # the defaults with the bed's log-law wall function, k_s = 2.5 d50 (sph/wall_function.py)
-    "bed_log_law": ["numerics.interface_viscosity=harmonic",
-                    "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045"],
-    # bed_log_law with the pair contact (numerics.pair_contact, sph/forces.py), as T21 runs it
-    "bed_log_law_pair_contact": ["numerics.interface_viscosity=harmonic",
-                                 "materials.sand.freeze_flow_test=shields",
-                                 "numerics.bed_roughness=0.0045", "numerics.pair_contact=0.01"],
-    # bed_log_law_pair_contact with the multiphase pair of the pressure term and continuity
-    # (Colagrossi & Landrini 2003: (p_i + p_j)/(rho_i rho_j) with rho_i V_j), as T21 runs it
-    "multiphase": ["numerics.interface_viscosity=harmonic",
-                   "materials.sand.freeze_flow_test=shields", "numerics.bed_roughness=0.0045",
-                   "numerics.pair_contact=0.01", "numerics.pressure_term=colagrossi_landrini",
-                   "numerics.continuity=volume"],
-    # multiphase with the sand's density from its number density (sph/summation_density.py)
-    "multiphase_summation": ["numerics.interface_viscosity=harmonic",
-                             "materials.sand.freeze_flow_test=shields",
-                             "numerics.bed_roughness=0.0045", "numerics.pair_contact=0.01",
-                             "numerics.pressure_term=colagrossi_landrini",
-                             "numerics.continuity=volume", "materials.sand.density_rule=summation"],
+    "bed_log_law": BED_LOG_LAW,
+    # bed_log_law with the pair contact (numerics.pair_contact, sph/forces.py)
+    "bed_log_law_pair_contact": BED_LOG_LAW + CONTACT,
+    # ... with the multiphase pair of the pressure term and continuity (Colagrossi & Landrini
+    # 2003: (p_i + p_j)/(rho_i rho_j) with rho_i V_j)
+    "multiphase": BED_LOG_LAW + CONTACT + MULTIPHASE,
+    # ... with the sand's density from its number density (sph/summation_density.py): the
+    # set of t21_scour.yaml
+    "multiphase_summation": BED_LOG_LAW + CONTACT + MULTIPHASE
+    + ["materials.sand.density_rule=summation"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
-    "harmonic_shields_bed_wall_c2": ["numerics.interface_viscosity=harmonic",
-                                     "materials.sand.freeze_flow_test=shields",
-                                     "turbulence.bed_as_wall_above=c2"],
+    "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }
 
 

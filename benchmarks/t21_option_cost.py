@@ -3,7 +3,8 @@ without each option, from the scene's initial state (12.5 mm, one thread).
 
     NUMBA_NUM_THREADS=1 python benchmarks/t21_option_cost.py [--rounds 3] [--steps 400]
 
-Each variant is built in this process (the compiled sweeps are cached), warmed up by one
+The variants are t21_scour.yaml with its pair contact, multiphase pair and summation
+density switched off in turn. Each variant is built in this process (the compiled sweeps are cached), warmed up by one
 evaluation and 3 steps, and timed over --steps steps; the variants alternate over --rounds
 rounds and the medians are compared as ratios to the set without the options. From the
 initial state, not from a developed flow: ``scene_throughput.py`` starts from a saved state
@@ -26,24 +27,19 @@ from scoursph.scene import load_scene
 
 HERE = Path(__file__).resolve().parent
 SCENE = HERE.parent / "config/scenes/t21_scour.yaml"
-# the mobile-bed set with the log-law wall function (docs/t21_scour.md)
-MOBILE_BED_SET = ["resolution.dx=0.0125", "materials.sand.yield_pressure=bed_depth",
-                  "materials.sand.freeze_flow_test=shields",
-                  "numerics.interface_viscosity=harmonic",
-                  "numerics.density_diffusion_interface=same_phase",
-                  "gravity=[0.08436, -9.80964]", "inflow.0.regulation=net_discharge",
-                  "outflow.0.velocity=hold_depth", "numerics.wall_roughness=0.0045",
-                  "numerics.bed_roughness=0.0045"]
-CONTACT = ["numerics.pair_contact=0.01"]
-MULTIPHASE = ["numerics.pressure_term=colagrossi_landrini", "numerics.continuity=volume"]
-VARIANTS = {"set": [], "+ pair contact": CONTACT,
-            "+ pair contact + multiphase pair": CONTACT + MULTIPHASE,
-            "+ ... + summation density": CONTACT + MULTIPHASE
-            + ["materials.sand.density_rule=summation"]}
+# t21_scour.yaml carries the three options; the variants switch them off in turn, from the
+# last added (the mobile-bed set with the log-law wall function is the scene's rest)
+WITHOUT_SUMMATION = ["materials.sand.density_rule=continuity"]
+WITHOUT_MULTIPHASE = WITHOUT_SUMMATION + ["numerics.pressure_term=monaghan",
+                                          "numerics.continuity=mass"]
+WITHOUT_CONTACT = WITHOUT_MULTIPHASE + ["numerics.pair_contact=0"]
+VARIANTS = {"set": WITHOUT_CONTACT, "+ pair contact": WITHOUT_MULTIPHASE,
+            "+ pair contact + multiphase pair": WITHOUT_SUMMATION,
+            "+ ... + summation density (the scene)": []}
 
 
 def step_time(settings, steps):
-    state, model = prepare(load_scene(SCENE, MOBILE_BED_SET + settings))
+    state, model = prepare(load_scene(SCENE, ["resolution.dx=0.0125"] + settings))
     model.evaluate(state)
     for _ in range(3):
         model.step(state)

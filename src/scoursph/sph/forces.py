@@ -180,7 +180,8 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
                 interface, alpha, xsph_coef, contact_radius, contact_coef, pair_contact_radius,
-                pair_contact_coef, wall_nx, wall_nz, wall_extra_nu, bed_nu, bed_weight, ax, az, drho, xsph_u, xsph_w, turbulence):
+                pair_contact_coef, wall_nx, wall_nz, wall_extra_nu, bed_nu, bed_weight, ax, az,
+                drho, xsph_u, xsph_w, turbulence):
     """Rates of change of the non-wall particles ``moving_ids`` (paper's method), and with
     ``turbulence`` those of k and epsilon (Eq. 2).
 
