@@ -142,6 +142,12 @@ def run_threads(wildcards):
             or config.get("run_threads") or workflow.cores)
 
 
+def run_priority(wildcards):
+    """Scheduling priority of a run_sph job: the T21 runs, each far longer than any other job,
+    start first, so that the pipeline's other jobs fill the cores around them."""
+    return 10 if wildcards.simulation == T21["simulation"] else 0
+
+
 # ---- the studies (workflow/rules/studies.smk) ----
 STUDIES = config["studies"]
 

@@ -20,6 +20,7 @@ rule run_sph:
     benchmark:
         "logs/run_sph/{simulation}_{variant}.benchmark.tsv"
     threads: run_threads
+    priority: run_priority
     resources:
         runtime=lambda wc: 30 if wc.simulation == SWEEP else 240,
         mem_mb=4000,
