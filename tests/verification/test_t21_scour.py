@@ -1,5 +1,6 @@
 """The T21 scour scene on its test resolution (config/scenes/t21_scour.yaml, issue 14):
-conservation of sediment and water with the buffers, and no particle inside a wall."""
+conservation of sediment and water with the buffers, the regulated inlet's net discharge,
+and no particle inside a wall."""
 import numpy as np
 import pytest
 
@@ -44,6 +45,22 @@ def test_water_mass_balance_with_the_buffers_closes_to_round_off(run):
     scale = log["stored_mass_kg_per_m"].iloc[0]
     assert np.abs(stored - (created - removed)).max() < 1e-12 * scale
     assert log["entered_mass_kg_per_m"].iloc[-1] > 0.0
+
+
+def test_the_net_discharge_into_the_domain_is_the_imposed_q(run):
+    """Entered minus backflow = rho q t (q = U_c h1 of Table 1, 0.0329 m^2/s) at every log row,
+    within the mass of one buffer column, rho h1 dx (the particles enter one at a time as they
+    cross x_in: the test's resolution; measured 0.47 kg/m against 0.96). No water flows back
+    over the inlet in these 0.4 s, so this checks what the inlet delivers; the regulation law
+    itself is tested in tests/unit/test_buffer_laws.py."""
+    out, scene, log = run
+    inflow = scene.config["inflow"][0]
+    q = inflow["velocity"] * inflow["depth"]
+    rho = scene.materials["water"].density
+    net = log["entered_mass_kg_per_m"] - log["backflow_mass_kg_per_m"]
+    owed = rho * q * log["t"] - net
+    assert np.abs(owed).max() < rho * inflow["depth"] * scene.dx
+    assert log["t"].iloc[-1] > 0.3
 
 
 def test_no_particle_inside_a_wall(run):

@@ -234,8 +234,8 @@ SCENE_SCHEMA = {
                     "type": "number", "minimum": 0, "maximum": 1,
                     "description": "pair contact a_p dx / c^2 [-]: two moving particles "
                                    "closer than dx / 2 push each other apart with up to a_p "
-                                   "(not in the paper; 0 = off; 0.01 with the mobile-bed "
-                                   "set); sph/forces.py"},
+                                   "(not in the paper; 0 = off; 0.01 in t21_scour.yaml); "
+                                   "sph/forces.py"},
                 "wall_contact": {"enum": ["radial", "normal"],
                                  "description": "direction of the wall contact force: along "
                                                 "the pair (radial) or the wall normal"},
