@@ -4,7 +4,8 @@ Built by ``model.build_components`` for a scene with a sediment material; its ho
 model's evaluation (``rheology`` holds the compiled sweeps and the equations):
 
     after_neighbours, end_of_step: with density_rule summation, the sediment's density
-                    from its number density (``summation_density``)
+                    from its number density (``summation_density``), not recomputed
+                    before the particles have moved (``advance``)
     save_step_start: pore pressure under the local free surface (``pore_pressure``), or the
                     skeleton pressure from the depth below the bed surface (``bed_depth``)
     geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
@@ -93,14 +94,27 @@ class GranularPhase:
         if prm["density_rule"] == "summation":
             self.lattice_density = lattice_number_density(scene.dx, scene.h)
             self.dx = scene.dx
-            self.after_neighbours = self._density_from_number_density
+            self.after_neighbours = self._density_after_neighbours
             # and at the step's end, so that the state's density (the integrator's start, the
             # health check, the snapshots) is that of the particles' final positions
             self.end_of_step = self._density_from_number_density
+            self.advance = self._positions_moved
+            self.density_is_current = False    # set from the positions the particles hold
+
+    def _density_after_neighbours(self, model, s) -> None:
+        """The summation density for an evaluation, unless the particles have not moved since
+        the last one: the step's first evaluation reads the positions that the end of the
+        previous step set the density from (a third of the cost saved)."""
+        if not self.density_is_current:
+            self._density_from_number_density(model, s)
+
+    def _positions_moved(self, model, s, fraction_dt) -> None:
+        self.density_is_current = False
 
     def _density_from_number_density(self, model, s) -> None:
         """rho of the moving sediment particles from their number density (resting ones keep
         theirs, as every other part of their state)."""
+        self.density_is_current = True
         ids = model.moving_ids
         ids = ids[(s.phase[ids] == PHASE_SEDIMENT) & (s.kind[ids] == KIND_FLUID)]
         summation_density(ids, s.x, s.z, s.mass, s.rho_ref, model.neighbours, model.count, model.h,
