@@ -24,6 +24,10 @@ rho g h S = 2.91 Pa):
 - sand_immobile_harmonic_bed_wall_c2 / _c3, sand_immobile_bed_function_bed_wall_c2 / _c3:
   the two sand cases with the sediment at c >= c2 (c3) a wall for k and eps: no flux, the
   log-layer bound on eps beside it (turbulence.bed_as_wall_above; sph/turbulence.py).
+- sand_immobile_t21_set: sand_immobile_bed_function with the rest of t21_scour.yaml's
+  numerics and bed density (the pair contact, the multiphase pair, the summation density);
+  sand_immobile_t21_set_no_<option> the same without one of the three (contact, multiphase,
+  summation).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -61,6 +65,9 @@ SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml
           "sand_immobile_harmonic_shifting": "channel_sand_bed.yaml",
           "rigid_wall_function": "channel_rigid.yaml",
           "sand_immobile_bed_function": "channel_sand_bed.yaml",
+          "sand_immobile_t21_set": "channel_sand_bed.yaml",
+          **{f"sand_immobile_t21_set_no_{option}": "channel_sand_bed.yaml"
+             for option in ("contact", "multiphase", "summation")},
           **{f"{case}_bed_wall_{c}": "channel_sand_bed.yaml"
              for case in ("sand_immobile_harmonic", "sand_immobile_bed_function")
              for c in ("c2", "c3")}}
@@ -77,6 +84,17 @@ CASE_SETTINGS = {"rigid": [],
                  "rigid_wall_function": [f"numerics.wall_roughness={K_S}"],
                  "sand_immobile_bed_function": IMMOBILE + [
                      "numerics.interface_viscosity=harmonic", f"numerics.bed_roughness={K_S}"]}
+T21_OPTIONS = {"contact": ["numerics.pair_contact=0.01"],
+               "multiphase": ["numerics.pressure_term=colagrossi_landrini",
+                              "numerics.continuity=volume"],
+               "summation": ["materials.sand.density_rule=summation"]}
+CASE_SETTINGS["sand_immobile_t21_set"] = CASE_SETTINGS["sand_immobile_bed_function"] + [
+    setting for option in T21_OPTIONS.values() for setting in option]
+for left_out in T21_OPTIONS:
+    CASE_SETTINGS[f"sand_immobile_t21_set_no_{left_out}"] = (
+        CASE_SETTINGS["sand_immobile_bed_function"]
+        + [setting for option, settings in T21_OPTIONS.items() if option != left_out
+           for setting in settings])
 # the two sand cases with the bed (sand at c >= c2 or c3) a wall for k and eps
 for case in ("sand_immobile_harmonic", "sand_immobile_bed_function"):
     for c in ("c2", "c3"):
