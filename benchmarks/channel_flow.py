@@ -27,7 +27,8 @@ rho g h S = 2.91 Pa):
 - sand_immobile_t21_set: sand_immobile_bed_function with the rest of t21_scour.yaml's
   numerics and bed density (the pair contact, the multiphase pair, the summation density);
   sand_immobile_t21_set_no_<option> the same without one of the three (contact, multiphase,
-  summation).
+  summation); sand_immobile_t21_set_relaxed with the density relaxed towards the number
+  density over 1 s (materials.sand.density_relaxation_time = 1).
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -66,6 +67,7 @@ SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml
           "rigid_wall_function": "channel_rigid.yaml",
           "sand_immobile_bed_function": "channel_sand_bed.yaml",
           "sand_immobile_t21_set": "channel_sand_bed.yaml",
+          "sand_immobile_t21_set_relaxed": "channel_sand_bed.yaml",
           **{f"sand_immobile_t21_set_no_{option}": "channel_sand_bed.yaml"
              for option in ("contact", "multiphase", "summation")},
           **{f"{case}_bed_wall_{c}": "channel_sand_bed.yaml"
@@ -90,6 +92,8 @@ T21_OPTIONS = {"contact": ["numerics.pair_contact=0.01"],
                "summation": ["materials.sand.density_rule=summation"]}
 CASE_SETTINGS["sand_immobile_t21_set"] = CASE_SETTINGS["sand_immobile_bed_function"] + [
     setting for option in T21_OPTIONS.values() for setting in option]
+CASE_SETTINGS["sand_immobile_t21_set_relaxed"] = CASE_SETTINGS["sand_immobile_t21_set"] + [
+    "materials.sand.density_relaxation_time=1.0"]
 for left_out in T21_OPTIONS:
     CASE_SETTINGS[f"sand_immobile_t21_set_no_{left_out}"] = (
         CASE_SETTINGS["sand_immobile_bed_function"]

@@ -51,3 +51,38 @@ def test_a_loosened_lattice_keeps_its_reference_density():
     # density stays at the floor given (rho_0: p = 0) instead of 4 % below it
     rho, interior = lattice_density(DX * 1.02, rho_floor=1990.0)
     np.testing.assert_allclose(rho[interior], 1990.0, rtol=1e-12)
+
+
+def rates_of_a_disturbed_bed(relaxation_time):
+    """D rho/Dt of the sand of the still-water bed scene (dx = 20 mm) after its sand's
+    densities are raised by 1 %, with the summation density relaxed over relaxation_time [s]
+    (0: not relaxed, the density_rule continuity), and the sand's number density."""
+    from scoursph.run import prepare
+    from scoursph.scene import load_scene
+    from scoursph.sph.granular import GranularPhase
+    from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT
+
+    from ..conftest import SCENES
+
+    settings = ["resolution.dx=0.02"] + ([
+        "materials.sand.density_rule=summation",
+        f"materials.sand.density_relaxation_time={relaxation_time}"] if relaxation_time else [])
+    state, model = prepare(load_scene(SCENES / "sediment_bed_still_water.yaml", settings))
+    n = state.n
+    sand = (state.phase[:n] == PHASE_SEDIMENT) & (state.kind[:n] == KIND_FLUID)
+    state.rho[:n][sand] *= 1.01
+    model.evaluate(state)
+    granular = next(c for c in model.components if isinstance(c, GranularPhase))
+    target = granular.number_density[:n][sand] if relaxation_time else None
+    return state.drho[:n][sand].copy(), state.rho[:n][sand].copy(), target
+
+
+def test_the_relaxed_density_follows_the_number_density_at_the_rate_one_over_T():
+    # the continuity rates of the same state plus (rho_sigma - rho) / T, to round-off of the
+    # rates (1e-9 of the relaxation term, which is about 20 kg/m^3 / 0.5 s here)
+    continuity, rho, _ = rates_of_a_disturbed_bed(0.0)
+    relaxed, rho_relaxed, target = rates_of_a_disturbed_bed(0.5)
+    np.testing.assert_array_equal(rho, rho_relaxed)        # the density is not overwritten
+    expected = continuity + (target - rho) / 0.5
+    assert np.abs(relaxed - expected).max() < 1e-9 * np.abs(target - rho).max() / 0.5
+    assert (target - rho).max() < 0.0                      # the raised density is pulled down

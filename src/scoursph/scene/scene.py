@@ -231,6 +231,10 @@ def _check_consistency(config: dict) -> None:
             raise SceneError(f"'materials.{name}.skip_resting' = true needs "
                              f"'materials.{name}.freeze_unyielded' = true (only frozen "
                              f"particles can rest)")
+        if material["density_relaxation_time"] > 0 and material["density_rule"] != "summation":
+            raise SceneError(f"'materials.{name}.density_relaxation_time' > 0 needs "
+                             f"'materials.{name}.density_rule' = 'summation' (it relaxes the "
+                             f"density towards the number density)")
         thresholds = material["concentration_thresholds"]
         if m["phase"] == "sediment" and not thresholds[0] < thresholds[1] < thresholds[2]:
             raise SceneError(f"'materials.{name}.concentration_thresholds' = {thresholds} must "

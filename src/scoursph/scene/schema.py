@@ -87,6 +87,12 @@ MATERIAL = {
                                         "their number density, rho = m sigma / (sigma_0 dx^2), "
                                         "which sees a packing of the bed "
                                         "(sph/summation_density.py; not in the paper)"},
+        "density_relaxation_time": {"type": "number", "minimum": 0, "default": 0.0,
+                                    "description": "with density_rule summation: 0 sets the "
+                                    "density to the number density at every evaluation; "
+                                    "T > 0 [s] integrates it by continuity and relaxes it "
+                                    "towards the number density, D rho/Dt += (rho_sigma - "
+                                    "rho) / T (sph/summation_density.py; not in the paper)"},
     },
 }
 

@@ -91,7 +91,15 @@ class GranularPhase:
         self.frozen_count = 0
         # density_rule summation: the sediment's density from its number density, set after
         # each neighbour search, before the equation of state (``summation_density``)
-        if prm["density_rule"] == "summation":
+        # (density_relaxation_time T > 0: relaxed towards it, D rho/Dt += (rho_sigma - rho) / T)
+        self.relaxation_time = float(prm["density_relaxation_time"])
+        self.number_density = np.zeros(0)      # rho_sigma [kg/m^3] with T > 0
+        self.relaxed_ids = np.zeros(0, dtype=np.uint32)
+        if prm["density_rule"] == "summation" and self.relaxation_time > 0.0:
+            self.lattice_density = lattice_number_density(scene.dx, scene.h)
+            self.dx = scene.dx
+            self.after_neighbours = self._number_density_target
+        elif prm["density_rule"] == "summation":
             self.lattice_density = lattice_number_density(scene.dx, scene.h)
             self.dx = scene.dx
             self.after_neighbours = self._density_after_neighbours
@@ -115,10 +123,31 @@ class GranularPhase:
         """rho of the moving sediment particles from their number density (resting ones keep
         theirs, as every other part of their state)."""
         self.density_is_current = True
+        self._summed_density(model, s, s.rho)
+
+    def _summed_density(self, model, s, out) -> np.ndarray:
+        """The number density rho_sigma of the moving sediment particles into ``out``;
+        returns their ids."""
         ids = model.moving_ids
         ids = ids[(s.phase[ids] == PHASE_SEDIMENT) & (s.kind[ids] == KIND_FLUID)]
         summation_density(ids, s.x, s.z, s.mass, s.rho_ref, model.neighbours, model.count, model.h,
-                          model.period_x, self.lattice_density, self.dx, s.rho)
+                          model.period_x, self.lattice_density, self.dx, out)
+        return ids
+
+    def _number_density_target(self, model, s) -> None:
+        """rho_sigma of this evaluation, the target of the relaxation (``relax_density``)."""
+        if self.number_density.size < s.capacity:
+            self.number_density = np.zeros(s.capacity)
+        self.relaxed_ids = self._summed_density(model, s, self.number_density)
+
+    def relax_density(self, s) -> None:
+        """D rho/Dt += (rho_sigma - rho) / T for the moving sediment particles [kg/m^3/s]:
+        the continuity-integrated density follows the number density with the lag T, which
+        filters its particle-scale noise (the water's particles passing over the bed surface
+        move its number density within dx / |u|, 0.03 s at 12.5 mm and 0.4 m/s) and keeps
+        the slow packing out (``docs/granular.md``)."""
+        ids = self.relaxed_ids
+        s.drho[ids] += (self.number_density[ids] - s.rho[ids]) / self.relaxation_time
 
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
@@ -177,6 +206,8 @@ class GranularPhase:
 
     def after_forces(self, model, s) -> None:
         n = s.n
+        if self.relaxation_time > 0.0 and self.number_density.size:
+            self.relax_density(s)
         if not self.freeze:
             return
         held_by_flow = self.mc_capped
