@@ -64,6 +64,9 @@ VARIANTS = {
     # set of t21_scour.yaml
     "multiphase_summation": BED_LOG_LAW + CONTACT + MULTIPHASE
     + ["materials.sand.density_rule=summation"],
+    # ... relaxed towards the number density over 1 s (materials.sand.density_relaxation_time)
+    "multiphase_relaxed": BED_LOG_LAW + CONTACT + MULTIPHASE
+    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

@@ -34,10 +34,13 @@ materials:
   # stress on it is below the Shields stress (freeze_flow_test: shields; bed load in a
   # periodic channel); the sand's density comes from its number density (density_rule:
   # summation), so that a packing of the bed meets a pressure (the integrated density let
-  # T21's top rows pack to Shepard sums of 1.3-1.6; a bed at rest stays); with the numerics
-  # below (docs/granular.md, docs/t21_scour.md, "Keeping water and sand apart"). The scene
-  # before them: --set materials.sand.yield_pressure=effective
+  # T21's top rows pack to Shepard sums of 1.3-1.6; a bed at rest stays), relaxed towards
+  # it over 1 s (density_relaxation_time; set to it at every evaluation, the top row's
+  # pressure scatters and the uniform channel misses the log law by 20 %, relaxed 3.8 %);
+  # with the numerics below (docs/granular.md, docs/t21_scour.md, "Keeping water and sand
+  # apart"). The scene before them: --set materials.sand.yield_pressure=effective
   #   --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
+  #   --set materials.sand.density_relaxation_time=0
   #   --set numerics.density_diffusion_interface=own_reference --set numerics.interface_viscosity=arithmetic
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
   #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
@@ -50,7 +53,7 @@ materials:
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
          yield_pressure: bed_depth, freeze_flow_test: shields, density_rule: summation,
-         skip_resting: true}
+         density_relaxation_time: 1.0, skip_resting: true}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
