@@ -5,7 +5,9 @@ model's evaluation (``rheology`` holds the compiled sweeps and the equations):
 
     after_neighbours, end_of_step: with density_rule summation, the sediment's density
                     from its number density (``summation_density``), not recomputed
-                    before the particles have moved (``advance``)
+                    before the particles have moved (``advance``); with
+                    density_relaxation_time T > 0, after_neighbours sums the number density
+                    and after_forces relaxes the integrated density towards it
     save_step_start: pore pressure under the local free surface (``pore_pressure``), or the
                     skeleton pressure from the depth below the bed surface (``bed_depth``)
     geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
@@ -95,13 +97,12 @@ class GranularPhase:
         self.relaxation_time = float(prm["density_relaxation_time"])
         self.number_density = np.zeros(0)      # rho_sigma [kg/m^3] with T > 0
         self.relaxed_ids = np.zeros(0, dtype=np.uint32)
-        if prm["density_rule"] == "summation" and self.relaxation_time > 0.0:
+        if prm["density_rule"] == "summation":
             self.lattice_density = lattice_number_density(scene.dx, scene.h)
             self.dx = scene.dx
+        if prm["density_rule"] == "summation" and self.relaxation_time > 0.0:
             self.after_neighbours = self._number_density_target
         elif prm["density_rule"] == "summation":
-            self.lattice_density = lattice_number_density(scene.dx, scene.h)
-            self.dx = scene.dx
             self.after_neighbours = self._density_after_neighbours
             # and at the step's end, so that the state's density (the integrator's start, the
             # health check, the snapshots) is that of the particles' final positions

@@ -18,6 +18,13 @@ densities lie 0.05-0.16 % over rho_0 (the hydrostatic compression), so no pressu
 the packing and the bed loses height without losing sand (``docs/t21_scour.md``). With the
 density from the number density, a packing of 1 % raises the pressure by 0.01 rho_0 c^2
 (8 kPa at c = 20 m/s), as the weak compressibility intends.
+
+With ``density_relaxation_time`` T > 0 the density is integrated by continuity and relaxed
+towards the number density, D rho_i/Dt += (rho_sigma,i - rho_i) / T (``granular``): set to
+it at every evaluation, the bed's surface particles take the number-density noise of the
+water passing over them as pressure (151 Pa of scatter in the top row of a uniform channel
+at 12.5 mm, against 31 Pa integrated), which releases and roughens the surface
+(``docs/granular.md``, "Relaxed towards the number density").
 """
 import math
 
