@@ -60,11 +60,11 @@ VARIANTS = {
     # ... with the multiphase pair of the pressure term and continuity (Colagrossi & Landrini
     # 2003: (p_i + p_j)/(rho_i rho_j) with rho_i V_j)
     "multiphase": BED_LOG_LAW + CONTACT + MULTIPHASE,
-    # ... with the sand's density from its number density (sph/summation_density.py): the
-    # set of t21_scour.yaml
+    # ... with the sand's density from its number density (sph/summation_density.py)
     "multiphase_summation": BED_LOG_LAW + CONTACT + MULTIPHASE
     + ["materials.sand.density_rule=summation"],
-    # ... relaxed towards the number density over 1 s (materials.sand.density_relaxation_time)
+    # ... relaxed towards the number density over 1 s (materials.sand.density_relaxation_time):
+    # the set of t21_scour.yaml
     "multiphase_relaxed": BED_LOG_LAW + CONTACT + MULTIPHASE
     + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)

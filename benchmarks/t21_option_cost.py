@@ -3,8 +3,8 @@ without each option, from the scene's initial state (12.5 mm, one thread).
 
     NUMBA_NUM_THREADS=1 python benchmarks/t21_option_cost.py [--rounds 3] [--steps 400]
 
-The variants are t21_scour.yaml with its pair contact, multiphase pair and summation
-density switched off in turn. Each variant is built in this process (the compiled sweeps are cached), warmed up by one
+The variants are t21_scour.yaml with its pair contact, multiphase pair and (relaxed)
+summation density switched off in turn. Each variant is built in this process (the compiled sweeps are cached), warmed up by one
 evaluation and 3 steps, and timed over --steps steps; the variants alternate over --rounds
 rounds and the medians are compared as ratios to the set without the options. From the
 initial state, not from a developed flow: ``scene_throughput.py`` starts from a saved state
@@ -29,13 +29,14 @@ HERE = Path(__file__).resolve().parent
 SCENE = HERE.parent / "config/scenes/t21_scour.yaml"
 # t21_scour.yaml carries the three options; the variants switch them off in turn, from the
 # last added (the mobile-bed set with the log-law wall function is the scene's rest)
-WITHOUT_SUMMATION = ["materials.sand.density_rule=continuity"]
+WITHOUT_SUMMATION = ["materials.sand.density_rule=continuity",
+                     "materials.sand.density_relaxation_time=0"]
 WITHOUT_MULTIPHASE = WITHOUT_SUMMATION + ["numerics.pressure_term=monaghan",
                                           "numerics.continuity=mass"]
 WITHOUT_CONTACT = WITHOUT_MULTIPHASE + ["numerics.pair_contact=0"]
 VARIANTS = {"set": WITHOUT_CONTACT, "+ pair contact": WITHOUT_MULTIPHASE,
             "+ pair contact + multiphase pair": WITHOUT_SUMMATION,
-            "+ ... + summation density (the scene)": []}
+            "+ ... + relaxed summation density (the scene)": []}
 
 
 def step_time(settings, steps):
