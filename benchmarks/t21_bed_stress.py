@@ -27,11 +27,13 @@ from scipy.spatial import cKDTree
 
 from scoursph.io import read_snapshot
 from scoursph.io.snapshots import snapshot_times
+from scoursph.post.channel import rough_log_law
+from scoursph.sph.rheology import critical_shields_stress
 from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT, PHASE_WATER
 from scoursph.sph.turbulence import KARMAN
 
 ROUGHNESS = 0.0045                                   # k_s [m], t21_scour.yaml's bed_roughness
-CRITICAL_STRESS = 0.047 * (2650.0 - 1000.0) * 9.81 * 0.0018   # tau_c [Pa]
+CRITICAL_STRESS = critical_shields_stress(0.047, 2650.0, 1000.0, (0.0, -9.81), 0.0018)  # [Pa]
 NEAR_BED_IN_DX = 1.5
 
 
@@ -55,7 +57,9 @@ def near_bed_samples(ds) -> dict:
     distance, nearest = cKDTree(np.c_[x[sand], z[sand]]).query(np.c_[x[water], z[water]])
     y = np.maximum(distance - 0.5 * dx, 1e-6)
     slip = np.hypot(u[water] - u[sand][nearest], w[water] - w[sand][nearest])
-    stress = 1000.0 * (KARMAN * slip / np.maximum(np.log(30.0 * y / ROUGHNESS), 1.0)) ** 2
+    # u / u* of the log law at y, floored at 1 / kappa as in the wall function
+    u_over_u_star = np.maximum(rough_log_law(y, 1.0, ROUGHNESS), 1.0 / KARMAN)
+    stress = 1000.0 * (slip / u_over_u_star) ** 2
     near = distance < NEAR_BED_IN_DX * dx
     return {"x": x[water][near], "stress": stress[near], "slip": slip[near], "y": y[near],
             "sand_x": x[sand], "sand_z": z[sand], "dx": dx}
