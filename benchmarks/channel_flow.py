@@ -60,6 +60,11 @@ OUT = REPO / "results/verification"
 G, RHO_W, RHO_S, RHO_BED, D50, POROSITY = 9.81, 1000.0, 2650.0, 1990.0, 0.0018, 0.4
 K_S = 2.5 * D50
 DEPTH, LENGTH, C_MU = 0.1, 0.4, 0.09
+# t21_scour.yaml's numerics and bed density beyond the bed function, each left out in turn
+T21_OPTIONS = {"contact": ["numerics.pair_contact=0.01"],
+               "multiphase": ["numerics.pressure_term=colagrossi_landrini",
+                              "numerics.continuity=volume"],
+               "summation": ["materials.sand.density_rule=summation"]}
 SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml",
           "sand_immobile_harmonic": "channel_sand_bed.yaml",
           "rigid_shifting": "channel_rigid.yaml", "rigid_shifting_1": "channel_rigid.yaml",
@@ -69,7 +74,7 @@ SCENES = {"rigid": "channel_rigid.yaml", "sand_immobile": "channel_sand_bed.yaml
           "sand_immobile_t21_set": "channel_sand_bed.yaml",
           "sand_immobile_t21_set_relaxed": "channel_sand_bed.yaml",
           **{f"sand_immobile_t21_set_no_{option}": "channel_sand_bed.yaml"
-             for option in ("contact", "multiphase", "summation")},
+             for option in T21_OPTIONS},
           **{f"{case}_bed_wall_{c}": "channel_sand_bed.yaml"
              for case in ("sand_immobile_harmonic", "sand_immobile_bed_function")
              for c in ("c2", "c3")}}
@@ -86,10 +91,6 @@ CASE_SETTINGS = {"rigid": [],
                  "rigid_wall_function": [f"numerics.wall_roughness={K_S}"],
                  "sand_immobile_bed_function": IMMOBILE + [
                      "numerics.interface_viscosity=harmonic", f"numerics.bed_roughness={K_S}"]}
-T21_OPTIONS = {"contact": ["numerics.pair_contact=0.01"],
-               "multiphase": ["numerics.pressure_term=colagrossi_landrini",
-                              "numerics.continuity=volume"],
-               "summation": ["materials.sand.density_rule=summation"]}
 CASE_SETTINGS["sand_immobile_t21_set"] = CASE_SETTINGS["sand_immobile_bed_function"] + [
     setting for option in T21_OPTIONS.values() for setting in option]
 CASE_SETTINGS["sand_immobile_t21_set_relaxed"] = CASE_SETTINGS["sand_immobile_t21_set"] + [

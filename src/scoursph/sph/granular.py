@@ -100,15 +100,15 @@ class GranularPhase:
         if prm["density_rule"] == "summation":
             self.lattice_density = lattice_number_density(scene.dx, scene.h)
             self.dx = scene.dx
-        if prm["density_rule"] == "summation" and self.relaxation_time > 0.0:
-            self.after_neighbours = self._number_density_target
-        elif prm["density_rule"] == "summation":
-            self.after_neighbours = self._density_after_neighbours
-            # and at the step's end, so that the state's density (the integrator's start, the
-            # health check, the snapshots) is that of the particles' final positions
-            self.end_of_step = self._density_from_number_density
-            self.advance = self._positions_moved
-            self.density_is_current = False    # set from the positions the particles hold
+            if self.relaxation_time > 0.0:
+                self.after_neighbours = self._number_density_target
+            else:
+                self.after_neighbours = self._density_after_neighbours
+                # and at the step's end, so that the state's density (the integrator's start,
+                # the health check, the snapshots) is that of the particles' final positions
+                self.end_of_step = self._density_from_number_density
+                self.advance = self._positions_moved
+                self.density_is_current = False    # set from the positions the particles hold
 
     def _density_after_neighbours(self, model, s) -> None:
         """The summation density for an evaluation, unless the particles have not moved since
@@ -207,7 +207,7 @@ class GranularPhase:
 
     def after_forces(self, model, s) -> None:
         n = s.n
-        if self.relaxation_time > 0.0 and self.number_density.size:
+        if self.relaxation_time > 0.0:
             self.relax_density(s)
         if not self.freeze:
             return
