@@ -95,7 +95,11 @@ output:
   snapshot_windows:              # Figs. 7-10 at t = 2 s and t = 165 s
     - {from: 1.5, to: 2.5, interval: 0.05}
     - {from: 164.5, to: 165.5, interval: 0.05}
-  bed: {interval: 0.5, x_range: [0.0, 1.2], z_range: [-0.2, 0.1], z_ref: 0.0, x_origin: 0.0}
+  # z_s, x_s, l_s and the hole's volume are taken over x = 0-1.05 m: the bed within 0.15 m
+  # of the outlet is the outlet's (issue 23's criterion; its pit was the whole record's
+  # deepest point, docs/t21_scour.md)
+  bed: {interval: 0.5, x_range: [0.0, 1.2], z_range: [-0.2, 0.1], z_ref: 0.0, x_origin: 0.0,
+        scour_x_range: [0.0, 1.05]}
   probes:                        # Figs. 5-6: u, w, k in the hole at 50 Hz over 150-180 s
     x: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6]
     z: [-0.1, -0.08, -0.06, -0.04, -0.02, 0.0, 0.02, 0.04, 0.06, 0.08, 0.1]

@@ -127,7 +127,10 @@ class Recorder:
         self.records = RunRecords(self.grid.x if bed else None,
                                   bed.get("z_ref", 0.0) if bed else 0.0,
                                   bed.get("x_origin", 0.0) if bed else 0.0,
-                                  px.ravel(), pz.ravel())
+                                  px.ravel(), pz.ravel(),
+                                  bed.get("scour_x_range") if bed else None)
+        x_lo, x_hi = self.records.scour_x_range
+        self.scour_columns = (self.records.bed_x >= x_lo) & (self.records.bed_x <= x_hi)
         self.next_bed = 0.0 if bed else math.inf
         self.next_probe = self.probe_start
 
@@ -148,7 +151,9 @@ class Recorder:
         z_b = bed_from_particles(x, z, volume, s.phase[:n][material], self.h, self.grid,
                                  dx=self.dx)
         r = self.records
-        r.add_bed(t, z_b, scour_metrics_or_nan(r.bed_x, z_b, r.z_ref, r.x_origin))
+        window = self.scour_columns
+        r.add_bed(t, z_b, scour_metrics_or_nan(r.bed_x[window], z_b[window], r.z_ref,
+                                               r.x_origin))
 
     def _record_probes(self, t, s):
         n = s.n

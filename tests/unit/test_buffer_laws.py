@@ -114,3 +114,35 @@ def test_regulated_inlet_delivers_the_target_net_of_a_steady_backflow():
     net = RHO * velocity * H1 - back
     assert net == pytest.approx(target, rel=1e-6)
     assert deficit == pytest.approx(back * regulation_time, rel=1e-3)
+
+
+def sheared_strip_and_buffer(dx, depth, x_out, width, speed_at):
+    """A lattice of water over x in [x_out - width, x_out + width], bed 0, with u = speed_at(z)
+    upstream of x_out and u = 0 in the buffer; as the arrays outflow_crossings takes."""
+    xs = np.arange(x_out - width + 0.5 * dx, x_out + width, dx)
+    zs = np.arange(0.5 * dx, depth, dx)
+    x, z = (a.ravel() for a in np.meshgrid(xs, zs))
+    u = np.where(x < x_out, speed_at(z), 0.0)
+    return x, z, u, np.full(x.size, KIND_FLUID, np.int8), np.full(x.size, PHASE_WATER, np.int8)
+
+
+@pytest.mark.parametrize("profile", ["by_height", "depth_mean"])
+def test_the_outflow_buffer_continues_the_strip_velocity_at_each_height(profile):
+    """Zero gradient along x (paper Sect. 2): with velocity_profile by_height a buffer
+    particle takes the mean u of the strip's water in its layer (one dx above the bed), so a
+    linear profile u = 0.3 + 5 z [m/s] passes into the buffer exactly (the lattice rows are
+    the layers' centres; round-off); depth_mean gives every buffer particle the strip's depth
+    mean, 0.3 + 5 h2/2 (round-off)."""
+    from scoursph.sph.open_boundaries import outflow_crossings
+    from scoursph.sph.state import KIND_OUTFLOW
+    scene = load_scene(SCENES / "t21_rigid_flat_bed.yaml",
+                       ["resolution.dx=0.008", f"outflow.0.velocity_profile={profile}"])
+    outlet = OutflowBuffer(scene.config["outflow"][0], scene)
+    x, z, u, kind, phase = sheared_strip_and_buffer(0.008, H2, outlet.x_out, outlet.width,
+                                                    lambda height: 0.3 + 5.0 * height)
+    outflow_crossings(x.size, kind, KIND_FLUID, KIND_OUTFLOW, PHASE_WATER, x, z, u, phase,
+                      outlet.x_out, outlet.width, outlet.bed, 0.0, outlet.layer)
+    in_buffer = kind == KIND_OUTFLOW
+    assert in_buffer.sum() == (x >= outlet.x_out).sum() > 0
+    expected = 0.3 + 5.0 * (z[in_buffer] if profile == "by_height" else np.mean(z[~in_buffer]))
+    assert np.max(np.abs(u[in_buffer] - expected)) < 1e-12

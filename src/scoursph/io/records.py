@@ -7,7 +7,8 @@ Layout (written as ``records.h5.partial``, renamed when the run completes):
     /bed        time (nt,) [s], x (nx,) [m], z_b (nt, nx) [m]: the bed surface, where the
                 sediment fraction crosses 0.5 (``post.bed``); attrs z_ref, x_origin [m]
     /scour      time (nt,) [s] and max_depth (z_s), x_max_depth (x_s, from x_origin),
-                length (l_s) [m], volume [m^3/m] of the scour hole (NaN where there is none)
+                length (l_s) [m], volume [m^3/m] of the scour hole (NaN where there is none),
+                taken over the part of the bed record within attrs scour_x_range [m]
     /probes     time (np,) [s], x, z (nprobe,) [m], u, w [m/s], k [m^2/s^2] (np, nprobe)
 """
 from pathlib import Path
@@ -27,8 +28,12 @@ class RunRecords:
     checkpoint."""
 
     def __init__(self, bed_x=None, z_ref: float = 0.0, x_origin: float = 0.0,
-                 probe_x=None, probe_z=None):
+                 probe_x=None, probe_z=None, scour_x_range=None):
         self.bed_x = np.zeros(0) if bed_x is None else np.asarray(bed_x, dtype=float)
+        # the part of the bed profile in which the scour metrics are taken [m]
+        self.scour_x_range = ((float(self.bed_x.min()), float(self.bed_x.max()))
+                              if scour_x_range is None and self.bed_x.size
+                              else tuple(float(v) for v in (scour_x_range or (0.0, 0.0))))
         self.z_ref, self.x_origin = float(z_ref), float(x_origin)
         self.bed_times, self.bed_profiles, self.scour_rows = [], [], []
         self.probe_x = np.zeros(0) if probe_x is None else np.asarray(probe_x, dtype=float)
@@ -67,6 +72,7 @@ class RunRecords:
             bed.create_dataset("z_b", data=np.asarray(self.bed_profiles, dtype=float)
                                .reshape(len(self.bed_times), nb))
             scour = f.create_group("scour")
+            scour.attrs.update(scour_x_range=self.scour_x_range, units="m")
             scour.create_dataset("time", data=np.asarray(self.bed_times, dtype=float))
             rows = np.asarray(self.scour_rows, dtype=float).reshape(len(self.scour_rows),
                                                                     len(SCOUR_COLUMNS))

@@ -251,6 +251,13 @@ def _check_consistency(config: dict) -> None:
                          f"the wall function gives a no-slip wall its stress")
     if config["output"]["interval"] > config["output"]["end_time"]:
         raise SceneError("'output.interval' must not exceed 'output.end_time'")
+    bed = config["output"].get("bed")
+    if bed and "scour_x_range" in bed:
+        (lo, hi), (x_lo, x_hi) = bed["scour_x_range"], bed["x_range"]
+        if not x_lo <= lo < hi <= x_hi:
+            raise SceneError(f"'output.bed.scour_x_range' = {bed['scour_x_range']} must be "
+                             f"[x_min, x_max] with x_min < x_max inside 'output.bed.x_range' "
+                             f"= {bed['x_range']} [m]")
     if d.get("periodic_x", False):
         # 3 cells of the neighbour search, (2 + skin) h wide: with fewer, a cell would be
         # scanned twice across the periodic seam

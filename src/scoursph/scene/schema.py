@@ -286,6 +286,12 @@ SCENE_SCHEMA = {
                                    "integral offset on the strip's depth minus the outlet depth, "
                                    "gain sqrt(g/h2), which holds the outlet depth "
                                    "(sph/buffer_laws.py)"},
+                "velocity_profile": {
+                    "enum": ["depth_mean", "by_height"],
+                    "description": "how the buffer's u varies with height: depth_mean (default), "
+                                   "the strip's depth mean for every buffer particle (a plug); "
+                                   "by_height, the strip's mean in each layer one dx thick above "
+                                   "the bed, so that du/dx = 0 at every height"},
                 "reset_time": {**POSITIVE, "description": "integral time of hold_depth [s] "
                                                           "(default 2)"},
                 "tailgate": {
@@ -362,6 +368,9 @@ SCENE_SCHEMA = {
                         "z_ref": {**NUMBER, "description": "original bed level [m] (default 0)"},
                         "x_origin": {**NUMBER, "description": "sill position x_s is measured "
                                                               "from [m] (default 0)"},
+                        "scour_x_range": {**POINT, "description": "[x_min, x_max] of the part "
+                                          "of the record in which z_s, x_s, l_s and the "
+                                          "volume are taken [m] (default x_range)"},
                     }},
                 "probes": {
                     "type": "object", "additionalProperties": False,

@@ -122,27 +122,50 @@ def inflow_crossings(n, kind, fluid_kind, inflow_kind, x, z, mass, x_in, bed, dz
 
 @njit(cache=True)
 def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, phase, x_out,
-                      width, bed, offset):
+                      width, bed, offset, layer):
     """One pass of the outflow's end of step: fluid past x_out joins the buffer, buffer
     particles back upstream of x_out rejoin the fluid, and the buffer takes the mean u of the
     water above the outlet's bed in the strip of the buffer's width upstream of x_out (if
     there is water there) plus ``offset`` [m/s] (the depth law; 0 for zero gradient), never
-    below 0. Returns the number of buffer particles past the buffer's end."""
-    strip_sum = 0.0
-    strip_count = 0
+    below 0. ``layer`` > 0 [m]: the mean is taken per layer of that thickness above the bed,
+    and a buffer particle takes its own layer's (the nearest layer below that holds strip
+    water, else the nearest above); 0: one depth mean for all. Returns the number of buffer
+    particles past the buffer's end."""
+    top = 0.0
     for i in range(n):
         if kind[i] == fluid_kind and x[i] >= x_out:
             kind[i] = outflow_kind
-        elif (kind[i] == fluid_kind and x[i] >= x_out - width and phase[i] == water_phase
-              and z[i] > bed):
-            strip_sum += u[i]
-            strip_count += 1
+        if kind[i] == outflow_kind or kind[i] == fluid_kind:
+            top = max(top, z[i] - bed)
+    layers = int(top / layer) + 1 if layer > 0.0 else 1
+    layer_sum = np.zeros(layers)
+    layer_count = np.zeros(layers, np.int64)
+    for i in range(n):
+        if (kind[i] == fluid_kind and x[i] >= x_out - width and phase[i] == water_phase
+                and z[i] > bed):
+            k = int((z[i] - bed) / layer) if layer > 0.0 else 0
+            layer_sum[k] += u[i]
+            layer_count[k] += 1
+    strip_count = layer_count.sum()
+    layer_mean = np.empty(layers)
+    for k in range(layers):          # each layer's mean, empty ones from the nearest below
+        if layer_count[k] > 0:
+            layer_mean[k] = layer_sum[k] / layer_count[k]
+        elif k > 0:
+            layer_mean[k] = layer_mean[k - 1]
+        else:
+            layer_mean[k] = np.nan
+    first = 0                         # layers below the lowest filled one take its mean
+    while first < layers and layer_count[first] == 0:
+        first += 1
+    for k in range(min(first, layers)):
+        layer_mean[k] = layer_mean[first] if first < layers else 0.0
     leaving = 0
-    mean = strip_sum / strip_count if strip_count > 0 else 0.0
     for i in range(n):
         if kind[i] == outflow_kind:
             if strip_count > 0:
-                u[i] = max(mean + offset, 0.0)
+                k = min(max(int((z[i] - bed) / layer), 0), layers - 1) if layer > 0.0 else 0
+                u[i] = max(layer_mean[k] + offset, 0.0)
             if x[i] < x_out:
                 kind[i] = fluid_kind
             elif x[i] >= x_out + width:
@@ -273,6 +296,9 @@ class OutflowBuffer:
         self.tailgate = Tailgate(gate, self.depth, self.bed, scene.dx, self.x_out) if gate else None
         self.hold = (DepthHold(self.depth, self.gravity, spec.get("reset_time", 2.0))
                      if spec.get("velocity", "zero_gradient") == "hold_depth" else None)
+        # the buffer's u by layers of one dx above the bed, or one depth mean (a plug)
+        self.layer = (scene.dx if spec.get("velocity_profile", "depth_mean") == "by_height"
+                      else 0.0)
 
     @property
     def outlet_depth(self) -> float:
@@ -307,7 +333,7 @@ class OutflowBuffer:
         # only, above the outlet's bed: a sand bed at rest in the strip (T21's end sill) held
         # the buffer still, nothing left the domain and the tailwater rose to 0.12 m
         if outflow_crossings(s.n, s.kind, KIND_FLUID, KIND_OUTFLOW, PHASE_WATER, s.x, s.z,
-                             s.u, s.phase, self.x_out, self.width, self.bed, offset):
+                             s.u, s.phase, self.x_out, self.width, self.bed, offset, self.layer):
             leaving = (s.live("kind") == KIND_OUTFLOW) & (s.live("x") >= self.x_out + self.width)
             self.removed += int(leaving.sum())
             self.removed_mass += float(s.live("mass")[leaving].sum())
