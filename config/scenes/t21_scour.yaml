@@ -45,6 +45,7 @@ materials:
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
   #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
   #   --set inflow.0.regulation=none --set outflow.0.velocity=zero_gradient
+  #   --set outflow.0.velocity_profile=depth_mean
   # chosen (speed, not physics): the frozen bed whose neighbours are all frozen is left out
   # of the step (skip_resting, sph/resting_sediment.py): 2.2x / 1.6x the steps per second at
   # dx = 12.5 mm on 1 / 2 threads; over 0-20 s the bed and z_s differ as much as two runs
@@ -71,8 +72,12 @@ inflow:
 outflow:
   # chosen: the outflow buffer over the end sill; sediment carried over it leaves and is
   # counted (removed_sediment_mass_kg_per_m in log.jsonl)
-  # hold_depth: the buffer's velocity driven by its depth against h2, as a tailgate
-  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
+  # hold_depth: the buffer's velocity driven by its depth against h2, as a tailgate;
+  # by_height: the buffer continues the strip's u layer by layer (du/dx = 0 at each height,
+  # the paper's zero gradient). The depth mean (a plug at 0.6 m/s sliding over the sand at
+  # the end sill's corner) dug a pit there: 24-29 mm at x = 1.175-1.19 m by 30 s at 12.5 mm,
+  # 4-5 mm with by_height (docs/t21_scour.md, "The outlet's pit")
+  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth, velocity_profile: by_height}
 turbulence:
   model: k_epsilon
   velocity_scale: 0.686          # U_c
