@@ -74,9 +74,8 @@ outflow:
   # counted (removed_sediment_mass_kg_per_m in log.jsonl)
   # hold_depth: the buffer's velocity driven by its depth against h2, as a tailgate;
   # by_height: the buffer continues the strip's u layer by layer (du/dx = 0 at each height,
-  # the paper's zero gradient). The depth mean (a plug at 0.6 m/s sliding over the sand at
-  # the end sill's corner) dug a pit there: 24-29 mm at x = 1.175-1.19 m by 30 s at 12.5 mm,
-  # 4-5 mm with by_height (docs/t21_scour.md, "The outlet's pit")
+  # the paper's zero gradient), not as a plug at the depth mean; a pit at the end sill's
+  # corner forms with either from 40 s on (docs/t21_scour.md, "The outlet's pit")
   - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth, velocity_profile: by_height}
 turbulence:
   model: k_epsilon
