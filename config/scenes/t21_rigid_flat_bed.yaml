@@ -34,7 +34,8 @@ walls:
 inflow:
   - {x: -0.05, bed: 0.0, depth: 0.048, velocity: 0.686, regulation: net_discharge}
 outflow:
-  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth}
+  # the outlet of t21_scour.yaml: the strip's u continued layer by layer (by_height)
+  - {x: 1.2, bed: 0.0, depth: 0.056, velocity: hold_depth, velocity_profile: by_height}
 turbulence:
   model: k_epsilon
   velocity_scale: 0.686          # U_c
