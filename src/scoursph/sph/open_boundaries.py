@@ -26,11 +26,12 @@ jump's domain gain 8 kg/m/s of its 57 kg/m/s inflow, and the jump drifted into t
 That copy sets no level: any depth passes any discharge. With ``velocity: hold_depth`` the
 buffer moves at the strip's velocity plus a proportional-integral offset on the strip's depth
 minus the outlet depth (``sph/buffer_laws.DepthHold``; logged as ``strip_depth_m`` and
-``outlet_velocity_offset_m_s``), which holds the outlet depth. With ``velocity_profile: by_height`` the strip's mean is taken
-in layers one dx thick above the outlet's bed and each buffer particle takes its layer's, so
-that du/dx = 0 at every height rather than for the depth mean alone (a plug at the depth-mean
-speed sheared the sand bed at T21's end sill and dug a pit there). Particles that leave the buffer
-are removed and counted (``n_removed``, ``removed_mass_kg_per_m`` in log.jsonl).
+``outlet_velocity_offset_m_s``), which holds the outlet depth. With ``velocity_profile:
+by_height`` the strip's mean is taken in layers one dx thick above the outlet's bed and each
+buffer particle takes its layer's, so that du/dx = 0 at every height rather than for the
+depth mean alone (the plug slides over the sand at T21's end sill at the depth-mean speed).
+Particles that leave the buffer are removed and counted (``n_removed``,
+``removed_mass_kg_per_m`` in log.jsonl).
 
 Tailgate (optional ``tailgate`` block of an outflow): a hydraulic jump's toe is neutrally
 placed for a given tailwater, so a small loss of momentum upstream (bed friction, the
