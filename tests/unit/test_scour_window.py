@@ -23,7 +23,10 @@ def hole_and_outlet_pit(x):
 def test_the_scour_metrics_come_from_the_window(monkeypatch, window, depth, x_deepest):
     overrides = ["resolution.dx=0.02"] + (
         [f"output.bed.scour_x_range={window}"] if window else [])
-    recorder = run.Recorder(load_scene(SCENES / "t21_scour.yaml", overrides))
+    scene = load_scene(SCENES / "t21_scour.yaml", overrides)
+    if window is None:                  # without the key: the whole record (x = 0-1.2 m)
+        scene.output["bed"].pop("scour_x_range", None)
+    recorder = run.Recorder(scene)
     monkeypatch.setattr(run, "bed_from_particles",
                         lambda *args, **kwargs: hole_and_outlet_pit(recorder.records.bed_x))
 
