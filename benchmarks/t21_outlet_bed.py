@@ -41,19 +41,9 @@ def outlet_table(run, outlet: float = 0.15) -> pd.DataFrame:
                      "hole_deepest_m": z_b[deepest], "x_hole_deepest_m": x[deepest],
                      "sand_out_kg_per_m": float(logged.get("removed_sediment_mass_kg_per_m",
                                                            np.nan))})
-    return pd.DataFrame(rows)
-
-
-def run_dx(run) -> float:
-    """The run's particle spacing [m]: resolution.dx of the scene its records.h5 carries."""
-    import h5py
-    import yaml
-
-    path = Path(run) / "records.h5"
-    path = path if path.exists() else Path(run) / "records.h5.partial"
-    with h5py.File(path, "r") as f:
-        scene = yaml.safe_load(str(f.attrs["scene"]))
-    return float(scene["resolution"]["dx"])
+    table = pd.DataFrame(rows)
+    table.attrs["dx_m"] = 2.0 * float(x[1] - x[0])   # the bed grid is dx / 2 (run.Recorder)
+    return table
 
 
 def main(argv=None):
@@ -95,9 +85,7 @@ def plot(tables: dict, path, outlet: float) -> None:
                 label=f"{name}: lowest bed within {outlet:g} m of the outlet")
         ax.plot(table["time_s"], 1000 * table["hole_deepest_m"], f"C{k}:",
                 label=f"{name}: deepest point over x = 0-{X_OUTLET - outlet:g} m")
-        dx = run_dx(run)
-        if np.isfinite(dx):
-            ax.axhline(-1000 * dx, color=f"C{k}", lw=0.6, ls="--")
+        ax.axhline(-1000 * table.attrs["dx_m"], color=f"C{k}", lw=0.6, ls="--")
     ax.set(xlabel="t [s]", ylabel="bed level against the original bed [mm]",
            title="T21: the bed at the outlet and the hole at the sill (dashed: -1 dx)")
     ax.legend(fontsize=6)

@@ -135,11 +135,12 @@ def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, p
     and a buffer particle takes its own layer's (the nearest layer below that holds strip
     water, else the nearest above); 0: one depth mean for all. Returns the number of buffer
     particles past the buffer's end."""
-    top = 0.0
+    top = 0.0                         # the highest strip or buffer particle above the bed
     for i in range(n):
         if kind[i] == fluid_kind and x[i] >= x_out:
             kind[i] = outflow_kind
-        if kind[i] == outflow_kind or kind[i] == fluid_kind:
+        if layer > 0.0 and x[i] >= x_out - width and (kind[i] == outflow_kind
+                                                     or kind[i] == fluid_kind):
             top = max(top, z[i] - bed)
     layers = int(top / layer) + 1 if layer > 0.0 else 1
     layer_sum = np.zeros(layers)
