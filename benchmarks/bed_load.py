@@ -67,6 +67,11 @@ VARIANTS = {
     # the set of t21_scour.yaml
     "multiphase_relaxed": BED_LOG_LAW + CONTACT + MULTIPHASE
     + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0"],
+    # multiphase_relaxed with the released surface layer conveyed at a bed-load law's speed
+    # (materials.sand.surface_transport: bed_load, sph/bed_load.py)
+    "multiphase_relaxed_bed_load": BED_LOG_LAW + CONTACT + MULTIPHASE
+    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
+       "materials.sand.surface_transport=bed_load"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }
@@ -99,9 +104,13 @@ def measure(run, theta: float, dx: float, window: float) -> dict:
             "yield_stress_top_sand_row_Pa": channel.band_mean(
                 snaps, lambda s: _yield_stress(s), channel.PHASE_SEDIMENT, *top),
             "frozen_fraction_top_sand_row": channel.band_mean(
-                snaps, lambda s: s.frozen.values, channel.PHASE_SEDIMENT, *top),
+                snaps, lambda s: s.frozen.values == 1, channel.PHASE_SEDIMENT, *top),
             "frozen_fraction_bed": channel.band_mean(
-                snaps, lambda s: s.frozen.values, channel.PHASE_SEDIMENT, -1.0, 1.0),
+                snaps, lambda s: s.frozen.values == 1, channel.PHASE_SEDIMENT, -1.0, 1.0),
+            # conveyed at the bed-load law's speed (frozen = 2, surface_transport: bed_load;
+            # their velocity in the snapshot is zero, so q_s_from_velocity leaves them out)
+            "conveyed_fraction_top_sand_row": channel.band_mean(
+                snaps, lambda s: s.frozen.values == 2, channel.PHASE_SEDIMENT, *top),
             "sand_u_top_row_m_s": channel.band_mean(
                 snaps, lambda s: s.u.values, channel.PHASE_SEDIMENT, *top),
             "sand_u_bottom_row_m_s": channel.band_mean(

@@ -197,10 +197,11 @@ def test_freezing_rule():
     assert list(frozen) == [1, 0, 0, 0, 0, 1] and held == 2
 
 
+@pytest.mark.parametrize("hold_below", [0, 1], ids=["creep", "bed_load"])
 @pytest.mark.parametrize("log_law", [False, True], ids=["k_and_strain", "bed_log_law"])
 @pytest.mark.parametrize("stress_over_critical", [0.9, 1.1])
 def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_over_critical,
-                                                                       log_law):
+                                                                       log_law, hold_below):
     # freeze_flow_test: shields. A uniform water field over a flat bed: in the surface layer
     # (the top sand row, depth dx/2 < dx) the kernel mean of rho_w (c_mu^1/2 k + nu_w ||s||)
     # over the water neighbours is that value to round-off, and it holds the row iff it is
@@ -209,6 +210,10 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     # take the strain-rate form (here a made-up pattern of it); the sediment's own k and ||s||
     # (set large here) do not enter. With the bed's wall function (log_law) the stress is
     # the kernel mean of rho_w u*^2 instead, and k and ||s|| (then set to garbage) do not enter.
+    # The same mean of the water's velocity (the direction of surface_transport: bed_load) is
+    # the field's. With surface_transport: bed_load (hold_below) the rows below the surface
+    # layer that have water within 2h (the second) are held by the flow, the others keep the
+    # strain-rate form.
     dx, h = 0.01, 0.015
     x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
     n = len(x)
@@ -227,16 +232,30 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     depth = np.maximum(bed_surface - z, 0.0)
     strain_rate_form = (np.arange(n) % 2).astype(np.int8)
     stress, held = np.full(n, -1.0), np.full(n, 7, dtype=np.int8)
+    # the water flows at (0.3, -0.02) m/s, the sand (not read) at garbage
+    u, w = np.where(phase == 1, 5.0, 0.3), np.where(phase == 1, -5.0, -0.02)
+    flow_u, flow_w = np.full(n, -1.0), np.full(n, -1.0)
+    wet = np.full(n, 7, dtype=np.int8)
     rheology.held_by_water_stress(n, x, z, np.zeros(n, np.int8), 0, phase, 1, conc, C2, depth,
-                                  dx, np.full(n, 1.0), rho_ref, k, strain_rate, nb, cnt, 0.0, h,
-                                  1000.0, nu_w, sqrt_c_mu, friction_velocity2, float(log_law),
-                                  critical, strain_rate_form, stress, held)
+                                  dx, np.full(n, 1.0), rho_ref, u, w, k, strain_rate, nb, cnt,
+                                  0.0, h, 1000.0, nu_w, sqrt_c_mu, friction_velocity2,
+                                  float(log_law), critical, strain_rate_form, hold_below,
+                                  stress, held, flow_u, flow_w, wet)
     surface = (phase == 1) & (depth < dx)
     below = (phase == 1) & ~surface
     assert surface.sum() == 24 and below.sum() == 24 * 11
     assert np.allclose(stress[surface], stress_over_critical * critical, rtol=1e-12, atol=0)
     assert np.all(held[surface] == (1 if stress_over_critical < 1 else 0))
-    assert np.all(stress[below] == 0.0) and np.array_equal(held[below], strain_rate_form[below])
+    assert np.allclose(flow_u[surface], 0.3, rtol=1e-12) and np.allclose(flow_w[surface], -0.02,
+                                                                         rtol=1e-12)
+    assert np.all(flow_u[~surface] == 0.0) and np.all(flow_w[~surface] == 0.0)
+    assert np.array_equal(wet, surface.astype(np.int8))
+    water = phase == 0
+    nearest_water = np.array([np.hypot(x[water] - x[i], z[water] - z[i]).min() for i in range(n)])
+    wet_below = below & (nearest_water < 2.0 * h * (1.0 - 1e-9))
+    assert wet_below.sum() == 24
+    expected_below = np.where(wet_below & (hold_below == 1), 1, strain_rate_form)
+    assert np.all(stress[below] == 0.0) and np.array_equal(held[below], expected_below[below])
     assert np.all(stress[phase == 0] == 0.0) and np.all(held[phase == 0] == 0)
 
 

@@ -76,6 +76,7 @@ def test_a_dx_coarser_than_a_block_is_refused_before_the_run():
     ("numerics.interface_viscosity=geometric", "(allowed: arithmetic, harmonic)"),
     ("materials.sand.freeze_flow_test=stress", "(allowed: strain_rate, shields)"),
     ("materials.sand.grain_diameter=0", "'materials.sand.grain_diameter'"),
+    ("materials.sand.bed_load_law=einstein", "(allowed: wong_parker, meyer_peter_mueller)"),
 ])
 def test_bad_sediment_options_give_one_line_error_and_exit_2(tmp_path, override, expected):
     # checked with the scene, before any particle is built: no traceback, nothing written

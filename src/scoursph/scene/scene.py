@@ -231,6 +231,12 @@ def _check_consistency(config: dict) -> None:
             raise SceneError(f"'materials.{name}.skip_resting' = true needs "
                              f"'materials.{name}.freeze_unyielded' = true (only frozen "
                              f"particles can rest)")
+        if material["surface_transport"] == "bed_load" and not (
+                material["freeze_unyielded"] and material["freeze_flow_test"] == "shields"):
+            raise SceneError(f"'materials.{name}.surface_transport' = 'bed_load' needs "
+                             f"'materials.{name}.freeze_unyielded' = true and "
+                             f"'materials.{name}.freeze_flow_test' = 'shields' (it conveys "
+                             f"the surface layer that the Shields test releases)")
         if material["density_relaxation_time"] > 0 and material["density_rule"] != "summation":
             raise SceneError(f"'materials.{name}.density_relaxation_time' > 0 needs "
                              f"'materials.{name}.density_rule' = 'summation' (it relaxes the "

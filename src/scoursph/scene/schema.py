@@ -75,6 +75,20 @@ MATERIAL = {
                              "description": "critical Shields number theta_c [-] "
                                             "(freeze_flow_test: shields; Meyer-Peter & Mueller "
                                             "1948)"},
+        "surface_transport": {"enum": ["creep", "bed_load"], "default": "creep",
+                              "description": "how the surface layer that the Shields test "
+                                             "releases moves: as Eqs. 4-6 make it (creep, "
+                                             "the paper's form), or conveyed along the "
+                                             "water's near-bed direction at the speed that "
+                                             "carries a bed-load law's flux in one particle "
+                                             "row (bed_load, sph/bed_load.py; not in the "
+                                             "paper; needs freeze_flow_test: shields)"},
+        "bed_load_law": {"enum": ["wong_parker", "meyer_peter_mueller"],
+                         "default": "wong_parker",
+                         "description": "the law of surface_transport: bed_load: "
+                                        "q* = 3.97 (theta - 0.0495)^1.5 (Wong & Parker "
+                                        "2006) or 8 (theta - 0.047)^1.5 (Meyer-Peter & "
+                                        "Mueller 1948)"},
         "skip_resting": {"type": "boolean", "default": False,
                          "description": "leave out of the step the frozen bed particles whose "
                                         "neighbours are all frozen or walls: they keep the "

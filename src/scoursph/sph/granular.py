@@ -14,13 +14,15 @@ model's evaluation (``rheology`` holds the compiled sweeps and the equations):
     viscosity:      Eq. 6 blend of the viscosity found (molecular + eddy, set by the
                     turbulence component if any) with Eqs. 4 and 5
     after_forces:   freeze unyielded bed particles (the flow half from the strain rate, or
-                    from the water's stress against the critical Shields stress)
+                    from the water's stress against the critical Shields stress); with
+                    surface_transport bed_load, convey the released surface layer
+                    (``bed_load``), whose positions ``advance`` then moves
 """
 import math
 
 import numpy as np
 
-from . import rheology
+from . import bed_load, rheology
 from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
@@ -81,6 +83,22 @@ class GranularPhase:
             self.surface_model = (self.skeleton_model if self.skeleton_model is not None
                                   else BedDepthPressure(d["x_min"], d["x_max"], scene.dx, 1.0))
             self.surface_layer = self.surface_model.submerged_weight * scene.dx
+        # surface_transport: bed_load conveys the surface layer the Shields test releases
+        self.bed_load = prm["surface_transport"] == "bed_load"
+        self.bed_load_law = bed_load.LAWS[prm["bed_load_law"]]
+        # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress
+        self.stress_to_shields = float(prm["critical_shields"]) / self.critical_stress
+        self.conveyed_count = 0
+        self.wet_surface = np.zeros(0, dtype=np.int8)
+        self.flow_u = np.zeros(0)
+        self.flow_w = np.zeros(0)
+        self.convey_u = np.zeros(0)
+        self.convey_w = np.zeros(0)
+        if self.bed_load:
+            self.advance = self._positions_moved
+            self.bed_load_speed_scale = bed_load.speed_scale(
+                float(prm["grain_density"]), rho_pore, self.rho_g, scene.gravity,
+                float(prm["grain_diameter"]), scene.dx)
         self.water_viscosity = waters[0].viscosity if waters else 0.0
         self.rho_water = rho_pore
         turbulence = scene.config.get("turbulence") or {}
@@ -118,6 +136,12 @@ class GranularPhase:
             self._density_from_number_density(model, s)
 
     def _positions_moved(self, model, s, fraction_dt) -> None:
+        """After the integrator's update: the conveyed surface layer moved (``bed_load``), and
+        the summation density no longer that of the positions."""
+        if self.bed_load:
+            bed_load.advance_conveyed(s.n, s.frozen, s.x, s.z, s.x_old, s.z_old, self.convey_u,
+                                      self.convey_w, fraction_dt, model.grid.x_min,
+                                      model.period_x)
         self.density_is_current = False
 
     def _density_from_number_density(self, model, s) -> None:
@@ -159,6 +183,11 @@ class GranularPhase:
             if self.flow_test == "shields":
                 self.held_by_stress = np.zeros(capacity, dtype=np.int8)
                 self.flow_stress = np.zeros(capacity)
+                self.wet_surface = np.zeros(capacity, dtype=np.int8)
+                self.flow_u = np.zeros(capacity)
+                self.flow_w = np.zeros(capacity)
+                self.convey_u = np.zeros(capacity)
+                self.convey_w = np.zeros(capacity)
                 # the skeleton pressure itself where the surface model is the skeleton's
                 self.surface_depth = (self.skeleton if self.surface_model is self.skeleton_model
                                       else np.zeros(capacity))
@@ -216,21 +245,32 @@ class GranularPhase:
             rheology.held_by_water_stress(
                 n, s.x, s.z, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc,
                 self.freeze_above, self.surface_depth, self.surface_layer, s.mass, s.rho,
-                s.k, s.strain_rate, model.neighbours,
+                s.u, s.w, s.k, s.strain_rate, model.neighbours,
                 model.moving_count, model.period_x, model.h, self.rho_water,
                 self.water_viscosity, self.sqrt_c_mu, model.bed_friction_velocity2,
                 float(model.bed_roughness > 0.0), self.critical_stress, self.mc_capped,
-                self.flow_stress, self.held_by_stress)
+                int(self.bed_load), self.flow_stress, self.held_by_stress, self.flow_u,
+                self.flow_w, self.wet_surface)
             held_by_flow = self.held_by_stress
         self.frozen_count = rheology.freeze_unyielded(
             n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
             held_by_flow, s.ax, s.az, self.static_limit, s.frozen)
+        if self.bed_load:
+            coefficient, critical_shields = self.bed_load_law
+            self.conveyed_count, held_change = bed_load.surface_layer_motion(
+                n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
+                self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
+                coefficient, critical_shields, self.bed_load_speed_scale, s.frozen,
+                self.convey_u, self.convey_w)
+            self.frozen_count += held_change
 
     def log_fields(self, model, s) -> dict:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
         fields = {}
         if self.flow_test == "shields":
             fields["bed_flow_stress_max_Pa"] = float(self.flow_stress[:s.n].max(initial=0.0))
+        if self.bed_load:
+            fields["n_conveyed"] = int(self.conveyed_count)
         return {**fields, "n_frozen": int(self.frozen_count),
                 "granular_nu_max_m2_s": float(s.live("nu")[sediment].max(initial=0.0))}
 

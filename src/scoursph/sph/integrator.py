@@ -8,9 +8,21 @@ stage 2 (R^{n-1/2} instead of R^n; the first step evaluates them): one evaluatio
 PySPH's PECIntegrator, at the price of a predictor that lags by half a step. It is there for a
 like-for-like speed comparison (benchmarks/peer_pysph.py); the paper's method is two_stage.
 Only fluid particles move; walls stay where they are, and so do frozen particles (``frozen``
-= 1), whose velocity is held at zero while their density keeps evolving.
+= 1), whose velocity is held at zero while their density keeps evolving (the conveyed surface layer,
+frozen = 2, is then moved by ``bed_load``).
 """
 from numba import njit, prange
+
+
+@njit(inline="always", cache=True)
+def wrap_into_period(x, x_min, period_x):
+    """x moved by one period into [x_min, x_min + period_x) if periodic (period_x > 0). [m]"""
+    if period_x > 0.0:
+        if x < x_min:
+            return x + period_x
+        if x >= x_min + period_x:
+            return x - period_x
+    return x
 
 
 @njit(parallel=True, cache=True)
@@ -36,18 +48,14 @@ def advance_from_step_start(n, fraction_dt, kind, moving_kind, frozen, x, z, u, 
         if kind[i] != moving_kind:
             continue
         if frozen[i]:
-            # held in place (unyielded sediment): at rest, density still evolves
+            # held in place (unyielded sediment; a conveyed one, frozen = 2, is moved by
+            # ``bed_load.advance_conveyed``): at rest, density still evolves
             u[i] = 0.0
             w[i] = 0.0
             rho[i] = rho_old[i] + fraction_dt * drho[i]
             continue
-        x[i] = x_old[i] + fraction_dt * (u[i] + xsph_u[i])
+        x[i] = wrap_into_period(x_old[i] + fraction_dt * (u[i] + xsph_u[i]), x_min, period_x)
         z[i] = z_old[i] + fraction_dt * (w[i] + xsph_w[i])
-        if period_x > 0.0:
-            if x[i] < x_min:
-                x[i] += period_x
-            elif x[i] >= x_min + period_x:
-                x[i] -= period_x
         u[i] = u_old[i] + fraction_dt * ax[i]
         w[i] = w_old[i] + fraction_dt * az[i]
         rho[i] = rho_old[i] + fraction_dt * drho[i]

@@ -117,10 +117,11 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
 
 @njit(parallel=True, cache=True)
 def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
-                         depth, surface_layer, mass, rho, k, strain_rate, neighbours,
+                         depth, surface_layer, mass, rho, u, w, k, strain_rate, neighbours,
                          moving_count, period_x, h, rho_water, nu_water, sqrt_c_mu,
                          friction_velocity2, log_law_weight, critical_stress,
-                         mc_unclamped_above_cap, flow_stress, held):
+                         mc_unclamped_above_cap, hold_below_surface, flow_stress, held,
+                         flow_u, flow_w, wet_surface):
     """The flow half of ``freeze_flow_test: shields`` (module docstring) for the bed particles
     (sediment, c > c_bed). In the surface layer (depth below the bed surface under
     surface_layer; the depth in m, or the bed-depth rule's skeleton pressure, proportional to
@@ -128,18 +129,26 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
     the water neighbours j, tau_j = rho_w (c_mu^1/2 k_j + nu_w ||s_j||) [Pa] (log_law_weight
     = 0), or tau_j = rho_w u*_j^2 with friction_velocity2 = u*^2 of the bed's momentum wall
     function (log_law_weight = 1, ``wall_function.bed_function_viscosity``), and held[i] = 1
-    if it is at most critical_stress [Pa]. Deeper bed particles and those without water neighbours get
-    flow_stress 0 and the strain-rate form, held = mc_unclamped_above_cap; the other particles
-    flow_stress 0 and held 0."""
+    if it is at most critical_stress [Pa]; (flow_u, flow_w) [m/s] is the same kernel mean of
+    their velocity (the direction of ``bed_load``), and wet_surface[i] = 1 marks them. Deeper bed particles and those without
+    water neighbours get flow_stress 0 and the strain-rate form, held = mc_unclamped_above_cap,
+    except, with hold_below_surface = 1 (``surface_transport: bed_load``, whose surface layer
+    carries the water's stress), the deeper ones with water neighbours, which the flow holds
+    (held = 1: the strain rate that the water within their kernel gives them does not release
+    them); the other particles flow_stress 0 and held 0."""
     for i in prange(n):
         flow_stress[i] = 0.0
+        flow_u[i] = 0.0
+        flow_w[i] = 0.0
+        wet_surface[i] = 0
         held[i] = 0
         if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
             continue
         held[i] = mc_unclamped_above_cap[i]
-        if depth[i] >= surface_layer:
+        below_surface = depth[i] >= surface_layer
+        if below_surface and not hold_below_surface:
             continue
-        weighted, weights = 0.0, 0.0
+        weighted, weights, weighted_u, weighted_w = 0.0, 0.0, 0.0, 0.0
         for t in range(moving_count[i]):
             j = neighbours[i, t]
             if phase[j] == granular_phase:
@@ -150,8 +159,15 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
             weighted += weight * rho_water * (
                 turbulent + log_law_weight * (friction_velocity2[j] - turbulent))
             weights += weight
-        if weights > 0.0:
+            weighted_u += weight * u[j]
+            weighted_w += weight * w[j]
+        if weights > 0.0 and below_surface:
+            held[i] = 1
+        elif weights > 0.0:
+            wet_surface[i] = 1
             flow_stress[i] = weighted / weights
+            flow_u[i] = weighted_u / weights
+            flow_w[i] = weighted_w / weights
             held[i] = 1 if flow_stress[i] <= critical_stress else 0
 
 

@@ -1,0 +1,122 @@
+"""Bed load of the surface layer (``materials.<sand>.surface_transport: bed_load``; not in the
+paper, see docs/granular.md, "Bed load of the surface layer").
+
+The paper moves its 2 mm particles by Eqs. 4-6. At the particle sizes this project can afford
+(5-12.5 mm, 3-7 d50) the surface row that the Shields test releases (``rheology``) creeps at
+the capped viscosity eta_max, so its flux goes as dx^2 and the scour hole it digs is a few
+particle rows deep at every dx (docs/t21_scour.md). With bed_load, a released surface-layer
+particle is instead *conveyed*: it keeps the kinematics of a frozen particle (velocity zero in
+the force sweep, so that neighbours see it as part of the bed, and the static test of the
+freezing rule still reads the reaction that holds it) and its position moves at the speed
+that gives one particle row of thickness dx a bed-load law's flux:
+
+    theta = tau / ((rho_s - rho_w) |g| d50)                      Shields number of the water's
+                                                                 stress tau on it [Pa] (the
+                                                                 Shields test's flow stress)
+    q*    = A (theta - theta_c)^1.5, 0 below theta_c             the bed-load law [-]
+            (Wong & Parker 2006: A = 3.97, theta_c = 0.0495;
+             Meyer-Peter & Mueller 1948: A = 8, theta_c = 0.047)
+    u_b   = q* sqrt((s - 1) |g| d50^3) / ((1 - n) dx)             [m/s], s = rho_s / rho_w,
+                                                                 n = (rho_s - rho_b) / (rho_s - rho_w)
+
+along the kernel-mean direction of its water neighbours' velocity. The row's grain flux per
+unit width is then (1 - n) dx u_b = q* sqrt((s - 1) |g| d50^3), whatever dx. A conveyed particle
+carries frozen = 2. For the surface layer under water (held or conveyed) the static test of
+the freezing rule, |a| <= g' sin phi, reads the acceleration along the water's direction e
+only, |a . e| <= g' sin phi: a path down or up a slope steeper than phi, or a neighbour it
+runs into, sets it free and it moves by Eqs. 4-6, as without this option; the normal part of
+the reaction that holds a surface particle on the bed does not. (At the water-sand interface
+the SPH pressure carries only part of the top row's submerged weight: |a| is 2.1-2.9 m/s^2 in
+the periodic channel at dx = 12.5 mm, against g' sin phi = 3.2 m/s^2. Under a flow at theta =
+0.2 its noise took the full test over the limit after 3.3 s, on a bed held entirely by the
+flow too, and the freed top row slowed the water from 0.96 to 0.48 m/s.) Below the surface
+layer, the bed particles with water neighbours are held by the flow (``rheology``), and the
+static test is the full one.
+"""
+import math
+
+from numba import njit, prange
+
+from .integrator import wrap_into_period
+
+CONVEYED = 2            # the value of ``frozen`` that marks a conveyed particle
+
+# (A, theta_c) of q* = A (theta - theta_c)^1.5
+LAWS = {"wong_parker": (3.97, 0.0495),            # Wong & Parker 2006, J. Hydraul. Eng. 132:1159
+        "meyer_peter_mueller": (8.0, 0.047)}      # Meyer-Peter & Mueller 1948
+
+
+@njit(inline="always", cache=True)
+def bed_load_number(theta, coefficient, critical_shields):
+    """q* = A (theta - theta_c)^1.5, zero at and below theta_c. [-]"""
+    excess = theta - critical_shields
+    return coefficient * excess ** 1.5 if excess > 0.0 else 0.0
+
+
+@njit(parallel=True, cache=True)
+def surface_layer_motion(n, wet_surface, flow_stress, critical_stress, ax, az, static_limit,
+                         flow_u, flow_w, stress_to_shields, coefficient, critical_shields,
+                         speed_scale, frozen, convey_u, convey_w):
+    """The state of the surface-layer bed particles under water (wet_surface = 1, from
+    ``rheology.held_by_water_stress``, which also gives the water's stress flow_stress [Pa]
+    on them and the kernel mean (flow_u, flow_w) [m/s] of its velocity), in place of the
+    freezing rule's: with e = (flow_u, flow_w) / |(flow_u, flow_w)| (and |a| in place of
+    |a . e| where the water is at rest),
+      - |a . e| > static_limit [m/s^2]: free (frozen = 0), it moves by Eqs. 4-6;
+      - else flow_stress <= critical_stress: held (frozen = 1);
+      - else conveyed (frozen = 2) at u_b e [m/s] (module docstring; stress_to_shields =
+        1 / ((rho_s - rho_w) |g| d50) [1/Pa], speed_scale = sqrt((s - 1) |g| d50^3) /
+        ((1 - n) dx) [m/s]).
+    convey_u, convey_w are zero for every other particle. Returns (the number conveyed, the
+    number held less the number the freezing rule held among them)."""
+    conveyed = 0
+    held_change = 0
+    for i in prange(n):
+        convey_u[i] = 0.0
+        convey_w[i] = 0.0
+        if wet_surface[i] == 0:
+            continue
+        before = 1 if frozen[i] == 1 else 0
+        norm = (flow_u[i] * flow_u[i] + flow_w[i] * flow_w[i]) ** 0.5
+        along_u, along_w = 0.0, 0.0
+        if norm > 0.0:
+            along_u, along_w = flow_u[i] / norm, flow_w[i] / norm
+            along = ax[i] * along_u + az[i] * along_w
+            reaction2 = along * along
+        else:
+            reaction2 = ax[i] * ax[i] + az[i] * az[i]
+        if reaction2 > static_limit * static_limit:
+            frozen[i] = 0
+        elif flow_stress[i] <= critical_stress:
+            frozen[i] = 1
+        else:
+            frozen[i] = CONVEYED
+            conveyed += 1
+            speed = speed_scale * bed_load_number(flow_stress[i] * stress_to_shields,
+                                                  coefficient, critical_shields)
+            convey_u[i] = speed * along_u
+            convey_w[i] = speed * along_w
+        held_change += (1 if frozen[i] == 1 else 0) - before
+    return conveyed, held_change
+
+
+@njit(parallel=True, cache=True)
+def advance_conveyed(n, frozen, x, z, x_old, z_old, convey_u, convey_w, fraction_dt, x_min,
+                     period_x):
+    """x = x^n + fraction_dt u_b for the conveyed particles (the integrator has held them, as
+    every frozen particle, at velocity zero). [m]"""
+    for i in prange(n):
+        if frozen[i] != CONVEYED:
+            continue
+        x[i] = wrap_into_period(x_old[i] + fraction_dt * convey_u[i], x_min, period_x)
+        z[i] = z_old[i] + fraction_dt * convey_w[i]
+
+
+def speed_scale(grain_density: float, water_density: float, bed_density: float, gravity,
+                d50: float, dx: float) -> float:
+    """sqrt((s - 1) |g| d50^3) / ((1 - n) dx): u_b per unit q* [m/s], with the porosity n from
+    the saturated bed's bulk density, n = (rho_s - rho_b) / (rho_s - rho_w)."""
+    g = math.hypot(*gravity)
+    porosity = (grain_density - bed_density) / (grain_density - water_density)
+    return (math.sqrt((grain_density / water_density - 1.0) * g * d50 ** 3)
+            / ((1.0 - porosity) * dx))

@@ -1,0 +1,94 @@
+"""Bed load of the surface layer (sph/bed_load.py, surface_transport: bed_load): the law, the
+speed that gives one particle row the law's flux at any dx, which particles are conveyed, and
+how they move."""
+import math
+
+import numpy as np
+import pytest
+
+from scoursph.scene import SceneError, load_scene
+from scoursph.sph import bed_load
+
+from ..conftest import SCENES
+
+G = 9.81
+D50 = 0.0018
+
+
+@pytest.mark.parametrize("law, theta, expected", [
+    # Wong & Parker 2006, eq. 20: q* = 3.97 (theta - 0.0495)^1.5
+    ("wong_parker", 0.1, 3.97 * 0.0505 ** 1.5),
+    ("wong_parker", 0.4, 3.97 * 0.3505 ** 1.5),
+    ("wong_parker", 0.049, 0.0),
+    # Meyer-Peter & Mueller 1948: q* = 8 (theta - 0.047)^1.5
+    ("meyer_peter_mueller", 0.2, 8.0 * 0.153 ** 1.5),
+    ("meyer_peter_mueller", 0.02, 0.0),
+])
+def test_bed_load_number_is_the_published_law(law, theta, expected):
+    coefficient, critical = bed_load.LAWS[law]
+    assert bed_load.bed_load_number(theta, coefficient, critical) == pytest.approx(expected,
+                                                                                  rel=1e-12)
+
+
+@pytest.mark.parametrize("dx", [0.0025, 0.005, 0.0125])
+def test_one_conveyed_row_carries_the_law_flux_whatever_dx(dx):
+    # a row of particles of bulk volume dx^2, spacing dx, moving at u_b: grain flux per unit
+    # width (1 - n) dx u_b, n = (2650 - 1990) / 1650 = 0.4; per unit q* it must be the
+    # Einstein scale sqrt((s - 1) g d50^3) = sqrt(1.65 9.81 0.0018^3) = 3.07e-4 m^2/s
+    scale = bed_load.speed_scale(2650.0, 1000.0, 1990.0, (0.0, -G), D50, dx)
+    assert (1.0 - 0.4) * dx * scale == pytest.approx(math.sqrt(1.65 * G * D50 ** 3), rel=1e-12)
+
+
+def test_the_surface_layer_is_held_conveyed_or_free_by_its_stress_and_its_path():
+    # seven bed particles: 0 below the surface layer (not wet_surface; the freezing rule's
+    # state, 1, stays), 1 held (stress below tau_c; the freezing rule had freed it by the full
+    # static test), 2 released with |a . e| inside the static limit, 3 released with it
+    # outside, 4 released at theta = 0.048, above the Shields test's 0.047 and below Wong &
+    # Parker's 0.0495, 5 released with |a| beyond the limit but normal to its path e, 6 held
+    # with |a . e| outside the limit
+    critical = 0.047 * 1650.0 * G * D50
+    to_shields = 1.0 / (1650.0 * G * D50)
+    wet = np.array([0, 1, 1, 1, 1, 1, 1], dtype=np.int8)
+    stress = np.array([0.0, 0.03, 0.2, 0.2, 0.048, 0.2, 0.03]) / to_shields
+    frozen = np.array([1, 0, 0, 0, 0, 0, 1], dtype=np.int8)
+    limit = 3.0
+    ax = np.array([0.0, 0.5, 2.0, 3.5, 0.0, 0.5, -3.5])
+    az = np.array([0.0, -4.0, -2.0, -0.5, 0.0, -4.0, 0.0])
+    flow_u, flow_w = np.full(7, 0.3), np.full(7, 0.04)
+    speed_of_water = math.hypot(0.3, 0.04)
+    along = np.abs(ax * 0.3 + az * 0.04) / speed_of_water
+    assert along[2] < limit < along[3] and along[5] < limit < math.hypot(0.5, 4.0)
+    assert along[1] < limit < along[6]
+    scale = bed_load.speed_scale(2650.0, 1000.0, 1990.0, (0.0, -G), D50, 0.01)
+    convey_u, convey_w = np.full(7, 9.0), np.full(7, 9.0)
+    coefficient, theta_c = bed_load.LAWS["wong_parker"]
+    conveyed, held_change = bed_load.surface_layer_motion(
+        7, wet, stress, critical, ax, az, limit, flow_u, flow_w, to_shields, coefficient,
+        theta_c, scale, frozen, convey_u, convey_w)
+    assert list(frozen) == [1, 1, 2, 0, 2, 2, 0]
+    assert conveyed == 3 and held_change == 0      # 1 held, 6 freed
+    speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
+    for i in (2, 5):
+        assert convey_u[i] == pytest.approx(speed * 0.3 / speed_of_water, rel=1e-9)
+        assert convey_w[i] == pytest.approx(speed * 0.04 / speed_of_water, rel=1e-9)
+    others = [0, 1, 3, 4, 6]
+    assert np.all(convey_u[others] == 0.0) and np.all(convey_w[others] == 0.0)
+
+
+def test_conveyed_particles_move_at_their_speed_and_wrap_the_period():
+    frozen = np.array([2, 1, 0, 2], dtype=np.int8)
+    x_old, z_old = np.array([0.10, 0.2, 0.3, 0.599]), np.array([0.0, 0.0, 0.0, 0.01])
+    x, z = np.full(4, -1.0), np.full(4, -1.0)
+    convey_u, convey_w = np.array([0.01, 0.0, 0.0, 0.02]), np.array([0.002, 0.0, 0.0, 0.0])
+    bed_load.advance_conveyed(4, frozen, x, z, x_old, z_old, convey_u, convey_w, 0.1, 0.0, 0.6)
+    assert x[0] == pytest.approx(0.101) and z[0] == pytest.approx(0.0002)
+    assert x[3] == pytest.approx(0.001) and z[3] == 0.01
+    assert x[1] == -1.0 and x[2] == -1.0      # the others are the integrator's
+
+
+def test_bed_load_without_the_shields_test_is_refused():
+    with pytest.raises(SceneError, match=r"'materials\.sand\.surface_transport' = 'bed_load' "
+                                         r"needs .*freeze_flow_test' = 'shields'"):
+        load_scene(SCENES / "sediment_bed_still_water.yaml",
+                   ["materials.sand.surface_transport=bed_load",
+                    "materials.sand.freeze_flow_test=strain_rate"])
