@@ -39,34 +39,33 @@ def test_one_conveyed_row_carries_the_law_flux_whatever_dx(dx):
     assert (1.0 - 0.4) * dx * scale == pytest.approx(math.sqrt(1.65 * G * D50 ** 3), rel=1e-12)
 
 
-def test_the_surface_layer_is_held_conveyed_or_free_by_its_stress_and_its_path():
+def test_released_surface_particles_are_conveyed_while_their_path_is_inside_the_cone():
     # seven bed particles: 0 below the surface layer (not wet_surface; the freezing rule's
-    # state, 1, stays), 1 held (stress below tau_c; the freezing rule had freed it by the full
-    # static test), 2 released with |a . e| inside the static limit, 3 released with it
-    # outside, 4 released at theta = 0.048, above the Shields test's 0.047 and below Wong &
-    # Parker's 0.0495, 5 released with |a| beyond the limit but normal to its path e, 6 held
-    # with |a . e| outside the limit
+    # state, 1, stays), 1 held by the Shields test (stress below tau_c; the freezing rule's
+    # state from the full static test, here 0, stays), 2 released with |a . e| inside the
+    # static limit, 3 released with it outside, 4 released at theta = 0.048, above the Shields
+    # test's 0.047 and below Wong & Parker's 0.0495 (conveyed at zero speed), 5 released with
+    # |a| beyond the limit but normal to its path e, 6 released under water at rest (no path)
     critical = 0.047 * 1650.0 * G * D50
     to_shields = 1.0 / (1650.0 * G * D50)
     wet = np.array([0, 1, 1, 1, 1, 1, 1], dtype=np.int8)
-    stress = np.array([0.0, 0.03, 0.2, 0.2, 0.048, 0.2, 0.03]) / to_shields
-    frozen = np.array([1, 0, 0, 0, 0, 0, 1], dtype=np.int8)
+    stress = np.array([0.0, 0.03, 0.2, 0.2, 0.048, 0.2, 0.2]) / to_shields
+    frozen = np.array([1, 0, 0, 0, 0, 0, 0], dtype=np.int8)
     limit = 3.0
-    ax = np.array([0.0, 0.5, 2.0, 3.5, 0.0, 0.5, -3.5])
+    ax = np.array([0.0, 0.5, 2.0, 3.5, 0.0, 0.5, 0.0])
     az = np.array([0.0, -4.0, -2.0, -0.5, 0.0, -4.0, 0.0])
     flow_u, flow_w = np.full(7, 0.3), np.full(7, 0.04)
+    flow_u[6] = flow_w[6] = 0.0
     speed_of_water = math.hypot(0.3, 0.04)
     along = np.abs(ax * 0.3 + az * 0.04) / speed_of_water
     assert along[2] < limit < along[3] and along[5] < limit < math.hypot(0.5, 4.0)
-    assert along[1] < limit < along[6]
     scale = bed_load.speed_scale(2650.0, 1000.0, 1990.0, (0.0, -G), D50, 0.01)
     convey_u, convey_w = np.full(7, 9.0), np.full(7, 9.0)
     coefficient, theta_c = bed_load.LAWS["wong_parker"]
-    conveyed, held_change = bed_load.surface_layer_motion(
+    conveyed = bed_load.convey_released_surface(
         7, wet, stress, critical, ax, az, limit, flow_u, flow_w, to_shields, coefficient,
         theta_c, scale, frozen, convey_u, convey_w)
-    assert list(frozen) == [1, 1, 2, 0, 2, 2, 0]
-    assert conveyed == 3 and held_change == 0      # 1 held, 6 freed
+    assert list(frozen) == [1, 0, 2, 0, 2, 2, 0] and conveyed == 3
     speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
     for i in (2, 5):
         assert convey_u[i] == pytest.approx(speed * 0.3 / speed_of_water, rel=1e-9)

@@ -159,3 +159,20 @@ def test_slopes_keep_their_verdicts_when_resting_sediment_is_skipped(steep, mild
     for first, last in (steep_resting, mild_resting):
         a, b = sediment_by_pid(first), sediment_by_pid(last)
         assert np.array_equal(a["pid"], b["pid"]) and a["mass"].sum() == b["mass"].sum()
+
+
+BED_LOAD = "materials.sand.surface_transport=bed_load"
+
+
+def test_slopes_keep_their_verdicts_with_the_bed_load_surface(tmp_path_factory, steep):
+    """surface_transport: bed_load changes nothing under water at rest (the Shields test holds
+    the surface layer, which keeps the full static test): the mild bank holds and the steep
+    one fails by the criteria above, and its face slumps to the same angle within 1 deg
+    (measured 48.2 deg both ways). With the static test along the water's direction for the
+    held surface too, the steep bank held (56.3 -> 56.9 deg, 5 particles beyond 0.5 dx)."""
+    mild_bed_load = run(tmp_path_factory, "sediment_slope_mild", BED_LOAD)
+    steep_bed_load = run(tmp_path_factory, "sediment_slope_steep", BED_LOAD)
+    assert displacement(*mild_bed_load).max() < 0.5 * DX
+    moved = displacement(*steep_bed_load)
+    assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
+    assert abs(face_angle(steep[1]) - face_angle(steep_bed_load[1])) < 1.0

@@ -21,17 +21,17 @@ that gives one particle row of thickness dx a bed-load law's flux:
 
 along the kernel-mean direction of its water neighbours' velocity. The row's grain flux per
 unit width is then (1 - n) dx u_b = q* sqrt((s - 1) |g| d50^3), whatever dx. A conveyed particle
-carries frozen = 2. For the surface layer under water (held or conveyed) the static test of
-the freezing rule, |a| <= g' sin phi, reads the acceleration along the water's direction e
-only, |a . e| <= g' sin phi: a path down or up a slope steeper than phi, or a neighbour it
-runs into, sets it free and it moves by Eqs. 4-6, as without this option; the normal part of
-the reaction that holds a surface particle on the bed does not. (At the water-sand interface
-the SPH pressure carries only part of the top row's submerged weight: |a| is 2.1-2.9 m/s^2 in
-the periodic channel at dx = 12.5 mm, against g' sin phi = 3.2 m/s^2. Under a flow at theta =
-0.2 its noise took the full test over the limit after 3.3 s, on a bed held entirely by the
-flow too, and the freed top row slowed the water from 0.96 to 0.48 m/s.) Below the surface
-layer, the bed particles with water neighbours are held by the flow (``rheology``), and the
-static test is the full one.
+carries frozen = 2. Its static test reads the acceleration along its path only,
+|a . e| <= g' sin phi in place of the freezing rule's |a| <= g' sin phi: a path up or down a
+face steeper than phi, or a neighbour it runs into, frees it and it moves by Eqs. 4-6, as
+without this option; the normal part of the reaction that holds it on the bed does not. (At
+the water-sand interface the SPH pressure carries only part of the top row's submerged
+weight: |a| is 2.1-2.9 m/s^2 in the periodic channel at dx = 12.5 mm, against g' sin phi =
+3.2 m/s^2.) The surface particles that the Shields test holds keep the full test: under
+water at rest e is the direction of the velocity noise, and with |a . e| a 60 deg bank held
+(face 56.3 -> 56.9 deg in 1.5 s). Below the surface layer, the bed particles with water
+neighbours are held by the flow (``rheology``: the water's stress is the surface layer's),
+with the full static test.
 """
 import math
 
@@ -54,50 +54,40 @@ def bed_load_number(theta, coefficient, critical_shields):
 
 
 @njit(parallel=True, cache=True)
-def surface_layer_motion(n, wet_surface, flow_stress, critical_stress, ax, az, static_limit,
-                         flow_u, flow_w, stress_to_shields, coefficient, critical_shields,
-                         speed_scale, frozen, convey_u, convey_w):
-    """The state of the surface-layer bed particles under water (wet_surface = 1, from
+def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az,
+                            static_limit, flow_u, flow_w, stress_to_shields, coefficient,
+                            critical_shields, speed_scale, frozen, convey_u, convey_w):
+    """The surface-layer bed particles under water (wet_surface = 1, from
     ``rheology.held_by_water_stress``, which also gives the water's stress flow_stress [Pa]
-    on them and the kernel mean (flow_u, flow_w) [m/s] of its velocity), in place of the
-    freezing rule's: with e = (flow_u, flow_w) / |(flow_u, flow_w)| (and |a| in place of
-    |a . e| where the water is at rest),
-      - |a . e| > static_limit [m/s^2]: free (frozen = 0), it moves by Eqs. 4-6;
-      - else flow_stress <= critical_stress: held (frozen = 1);
-      - else conveyed (frozen = 2) at u_b e [m/s] (module docstring; stress_to_shields =
-        1 / ((rho_s - rho_w) |g| d50) [1/Pa], speed_scale = sqrt((s - 1) |g| d50^3) /
-        ((1 - n) dx) [m/s]).
-    convey_u, convey_w are zero for every other particle. Returns (the number conveyed, the
-    number held less the number the freezing rule held among them)."""
+    on them and the kernel mean (flow_u, flow_w) [m/s] of its velocity) that the Shields test
+    released (flow_stress > critical_stress) and the water moves (|(flow_u, flow_w)| > 0): with
+    e = (flow_u, flow_w) / |(flow_u, flow_w)|, conveyed (frozen = 2) at u_b e [m/s] if
+    |a . e| <= static_limit [m/s^2], else free (frozen = 0, Eqs. 4-6). Module docstring;
+    stress_to_shields = 1 / ((rho_s - rho_w) |g| d50) [1/Pa], speed_scale = sqrt((s - 1) |g|
+    d50^3) / ((1 - n) dx) [m/s]. The particles the Shields test holds keep the freezing
+    rule's state (the full static test). convey_u, convey_w are zero for every particle not
+    conveyed. Returns the number conveyed."""
     conveyed = 0
-    held_change = 0
     for i in prange(n):
         convey_u[i] = 0.0
         convey_w[i] = 0.0
-        if wet_surface[i] == 0:
+        if wet_surface[i] == 0 or flow_stress[i] <= critical_stress:
             continue
-        before = 1 if frozen[i] == 1 else 0
         norm = (flow_u[i] * flow_u[i] + flow_w[i] * flow_w[i]) ** 0.5
-        along_u, along_w = 0.0, 0.0
-        if norm > 0.0:
-            along_u, along_w = flow_u[i] / norm, flow_w[i] / norm
-            along = ax[i] * along_u + az[i] * along_w
-            reaction2 = along * along
-        else:
-            reaction2 = ax[i] * ax[i] + az[i] * az[i]
-        if reaction2 > static_limit * static_limit:
+        if norm == 0.0:
+            continue
+        along_u, along_w = flow_u[i] / norm, flow_w[i] / norm
+        along = ax[i] * along_u + az[i] * along_w
+        if along * along > static_limit * static_limit:
             frozen[i] = 0
-        elif flow_stress[i] <= critical_stress:
-            frozen[i] = 1
-        else:
-            frozen[i] = CONVEYED
-            conveyed += 1
-            speed = speed_scale * bed_load_number(flow_stress[i] * stress_to_shields,
-                                                  coefficient, critical_shields)
-            convey_u[i] = speed * along_u
-            convey_w[i] = speed * along_w
-        held_change += (1 if frozen[i] == 1 else 0) - before
-    return conveyed, held_change
+            continue
+        frozen[i] = CONVEYED
+        conveyed += 1
+        speed = speed_scale * bed_load_number(flow_stress[i] * stress_to_shields, coefficient,
+                                              critical_shields)
+        convey_u[i] = speed * along_u
+        convey_w[i] = speed * along_w
+    return conveyed
 
 
 @njit(parallel=True, cache=True)

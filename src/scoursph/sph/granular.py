@@ -257,12 +257,11 @@ class GranularPhase:
             held_by_flow, s.ax, s.az, self.static_limit, s.frozen)
         if self.bed_load:
             coefficient, critical_shields = self.bed_load_law
-            self.conveyed_count, held_change = bed_load.surface_layer_motion(
+            self.conveyed_count = bed_load.convey_released_surface(
                 n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale, s.frozen,
                 self.convey_u, self.convey_w)
-            self.frozen_count += held_change
 
     def log_fields(self, model, s) -> dict:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
