@@ -38,8 +38,13 @@ materials:
   # it over 1 s (density_relaxation_time; set to it at every evaluation, the top row's
   # pressure scatters and the uniform channel misses the log law by 20 %, relaxed 3.8 %);
   # with the numerics below (docs/granular.md, docs/t21_scour.md, "Keeping water and sand
-  # apart"). The scene before them: --set materials.sand.yield_pressure=effective
-  #   --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
+  # apart"). The surface layer that the Shields test releases is conveyed at Wong & Parker's
+  # bed-load rate (surface_transport: bed_load; creep at eta_max, the paper's Eqs. 4-6, gave
+  # a flux 3.5 times theirs at theta = 0.1 and proportional to dx^2; bed_load 0.98 and 0.96
+  # times at dx = 12.5 and 5 mm; docs/granular.md, "Bed load of the surface layer").
+  # The paper's form: --set materials.sand.surface_transport=creep.
+  # The scene before them: --set materials.sand.yield_pressure=effective
+  #   --set materials.sand.surface_transport=creep --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
   #   --set materials.sand.density_relaxation_time=0
   #   --set numerics.density_diffusion_interface=own_reference --set numerics.interface_viscosity=arithmetic
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
@@ -54,7 +59,7 @@ materials:
   sand: {phase: sediment, density: 1990.0, cohesion: 10.0, friction_angle: 41.0,
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
          yield_pressure: bed_depth, freeze_flow_test: shields, density_rule: summation,
-         density_relaxation_time: 1.0, skip_resting: true}
+         density_relaxation_time: 1.0, skip_resting: true, surface_transport: bed_load}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at

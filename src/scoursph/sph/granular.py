@@ -86,8 +86,10 @@ class GranularPhase:
         # surface_transport: bed_load conveys the surface layer the Shields test releases
         self.bed_load = prm["surface_transport"] == "bed_load"
         self.bed_load_law = bed_load.LAWS[prm["bed_load_law"]]
-        # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress
-        self.stress_to_shields = float(prm["critical_shields"]) / self.critical_stress
+        # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress (0
+        # without gravity, where no grain has a weight to lift)
+        grain_weight = self.critical_stress / float(prm["critical_shields"])
+        self.stress_to_shields = 1.0 / grain_weight if grain_weight > 0.0 else 0.0
         self.conveyed_count = 0
         self.wet_surface = np.zeros(0, dtype=np.int8)
         self.flow_u = np.zeros(0)
