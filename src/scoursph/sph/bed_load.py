@@ -6,9 +6,9 @@ The paper moves its 2 mm particles by Eqs. 4-6. At the particle sizes this proje
 the capped viscosity eta_max, so its flux goes as dx^2 and the scour hole it digs is a few
 particle rows deep at every dx (docs/t21_scour.md). With bed_load, a released surface-layer
 particle is instead *conveyed*: it keeps the kinematics of a frozen particle (velocity zero in
-the force sweep, so that neighbours see it as part of the bed, and the static test of the
-freezing rule still reads the reaction that holds it) and its position moves at the speed
-that gives one particle row of thickness dx a bed-load law's flux:
+the force sweep, so that neighbours see it as part of the bed, and the force sweep's
+acceleration is the reaction that holds it) and its position moves at the speed that gives
+one particle row of thickness dx a bed-load law's flux:
 
     theta = tau / ((rho_s - rho_w) |g| d50)                      Shields number of the water's
                                                                  stress tau on it [Pa] (the
