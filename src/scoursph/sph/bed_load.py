@@ -79,8 +79,7 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
         along_u, along_w = flow_u[i] / norm, flow_w[i] / norm
         along = ax[i] * along_u + az[i] * along_w
         if along * along > static_limit * static_limit:
-            frozen[i] = 0
-            continue
+            continue        # free: the freezing rule left it at 0 (released)
         frozen[i] = CONVEYED
         conveyed += 1
         speed = speed_scale * bed_load_number(flow_stress[i] * stress_to_shields, coefficient,
