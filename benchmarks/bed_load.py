@@ -72,6 +72,15 @@ VARIANTS = {
     "multiphase_relaxed_bed_load": BED_LOG_LAW + CONTACT + MULTIPHASE
     + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
        "materials.sand.surface_transport=bed_load"],
+    # ... with the water's particle shifting (numerics.particle_shifting = 4, sph/shifting.py):
+    # at theta >= 0.2 the water column over the bed otherwise loses depth (docs/granular.md)
+    "multiphase_relaxed_bed_load_shifting": BED_LOG_LAW + CONTACT + MULTIPHASE
+    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
+       "materials.sand.surface_transport=bed_load", "numerics.particle_shifting=4"],
+    # ... without the pair contact (numerics.pair_contact = 0)
+    "multiphase_relaxed_bed_load_no_contact": BED_LOG_LAW + MULTIPHASE
+    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
+       "materials.sand.surface_transport=bed_load"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }
