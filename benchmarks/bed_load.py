@@ -44,6 +44,8 @@ DEFAULTS = ["numerics.interface_viscosity=harmonic", "materials.sand.freeze_flow
 BED_LOG_LAW = DEFAULTS + ["numerics.bed_roughness=0.0045"]
 CONTACT = ["numerics.pair_contact=0.01"]
 MULTIPHASE = ["numerics.pressure_term=colagrossi_landrini", "numerics.continuity=volume"]
+RELAXED = ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0"]
+BED_LOAD = ["materials.sand.surface_transport=bed_load"]
 VARIANTS = {
     "paper": PAPER,
     "no_freezing": PAPER + ["materials.sand.freeze_unyielded=false"],
@@ -65,22 +67,16 @@ VARIANTS = {
     + ["materials.sand.density_rule=summation"],
     # ... relaxed towards the number density over 1 s (materials.sand.density_relaxation_time):
     # the set of t21_scour.yaml
-    "multiphase_relaxed": BED_LOG_LAW + CONTACT + MULTIPHASE
-    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0"],
+    "multiphase_relaxed": BED_LOG_LAW + CONTACT + MULTIPHASE + RELAXED,
     # multiphase_relaxed with the released surface layer conveyed at a bed-load law's speed
     # (materials.sand.surface_transport: bed_load, sph/bed_load.py)
-    "multiphase_relaxed_bed_load": BED_LOG_LAW + CONTACT + MULTIPHASE
-    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
-       "materials.sand.surface_transport=bed_load"],
+    "multiphase_relaxed_bed_load": BED_LOG_LAW + CONTACT + MULTIPHASE + RELAXED + BED_LOAD,
     # ... with the water's particle shifting (numerics.particle_shifting = 4, sph/shifting.py):
     # at theta >= 0.2 the water column over the bed otherwise loses depth (docs/granular.md)
-    "multiphase_relaxed_bed_load_shifting": BED_LOG_LAW + CONTACT + MULTIPHASE
-    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
-       "materials.sand.surface_transport=bed_load", "numerics.particle_shifting=4"],
+    "multiphase_relaxed_bed_load_shifting": BED_LOG_LAW + CONTACT + MULTIPHASE + RELAXED
+    + BED_LOAD + ["numerics.particle_shifting=4"],
     # ... without the pair contact (numerics.pair_contact = 0)
-    "multiphase_relaxed_bed_load_no_contact": BED_LOG_LAW + MULTIPHASE
-    + ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0",
-       "materials.sand.surface_transport=bed_load"],
+    "multiphase_relaxed_bed_load_no_contact": BED_LOG_LAW + MULTIPHASE + RELAXED + BED_LOAD,
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }
