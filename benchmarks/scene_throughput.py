@@ -41,6 +41,14 @@ CASES = {
     "t21_5mm": ("t21_scour", 0.005, 1.0, 0.02),
     "sill_paper": ("sill_fixed_bed", 0.002, 0.02, 0.003),
     "t21_paper": ("t21_scour", 0.002, 0.02, 0.003),
+    # development time None: the state is a checkpoint's (CHECKPOINT_STATES)
+    "t21_5mm_late": ("t21_scour", 0.005, None, 0.05),
+}
+# the reference profile's T21 run at 5 mm (config/reference.yaml) at t = 65.2 s: the hole and
+# the resting bed of a long run, which 1 s of flow from rest does not have
+CHECKPOINT_STATES = {
+    "t21_5mm_late": (HERE.parent / "results" / "checkpoints" / "t21_scour" / "dx5mm_70s"
+                     / "checkpoint_000722395.pkl"),
 }
 
 
@@ -62,9 +70,26 @@ def developed_state(case: str) -> Path:
     if path.exists():
         return path
     STATES.mkdir(parents=True, exist_ok=True)
+    if develop_s is None:
+        return state_from_checkpoint(CHECKPOINT_STATES[case], path)
     print(f"{case}: developing {develop_s} s of flow", flush=True)
     child(["--scene", scene, "--dx", str(dx), "--state", str(path), "--develop-s",
            str(develop_s)], threads=os.cpu_count())
+    return path
+
+
+def state_from_checkpoint(checkpoint: Path, path: Path) -> Path:
+    """The live arrays of a checkpoint's particle state, saved to ``path``."""
+    import pickle
+
+    import numpy as np
+    if not checkpoint.exists():
+        raise SystemExit(f"{checkpoint} is missing: it is written by the reference profile's "
+                         f"T21 run (snakemake --cores 2 --configfile config/reference.yaml)")
+    with open(checkpoint, "rb") as f:
+        pickle.load(f)                     # the header
+        state = pickle.load(f)["state"]
+    np.savez(path, n=state.n, **{name: state.live(name) for name in state.arrays})
     return path
 
 
@@ -132,7 +157,7 @@ def main():
         columns.append("python_share")
     table = (pd.DataFrame(rows)
              .groupby(["case", "scene", "dx_m", "develop_s", "particles", "threads", "code"],
-                      as_index=False)[columns].median())
+                      as_index=False, dropna=False)[columns].median())
     RESULTS.mkdir(exist_ok=True)
     table.to_csv(RESULTS / f"{args.output}.csv", index=False)
     plot(table, RESULTS / f"{args.output}.png")

@@ -236,9 +236,10 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     u, w = np.where(phase == 1, 5.0, 0.3), np.where(phase == 1, -5.0, -0.02)
     flow_u, flow_w = np.full(n, -1.0), np.full(n, -1.0)
     wet = np.full(n, 7, dtype=np.int8)
-    rheology.held_by_water_stress(n, x, z, np.zeros(n, np.int8), 0, phase, 1, conc, C2, depth,
-                                  dx, np.full(n, 1.0), rho_ref, u, w, k, strain_rate, nb, cnt,
-                                  0.0, h, 1000.0, nu_w, sqrt_c_mu, friction_velocity2,
+    every = np.arange(n, dtype=np.uint32)
+    rheology.held_by_water_stress(n, every, x, z, np.zeros(n, np.int8), 0, phase, 1, conc, C2,
+                                  depth, dx, np.full(n, 1.0), rho_ref, u, w, k, strain_rate,
+                                  nb, cnt, 0.0, h, 1000.0, nu_w, sqrt_c_mu, friction_velocity2,
                                   float(log_law), critical, strain_rate_form, hold_below,
                                   stress, held, flow_u, flow_w, wet)
     surface = (phase == 1) & (depth < dx)
@@ -258,6 +259,45 @@ def test_shields_flow_test_reads_the_water_stress_on_the_surface_layer(stress_ov
     assert np.all(stress[below] == 0.0) and np.array_equal(held[below], expected_below[below])
     assert np.all(stress[phase == 0] == 0.0) and np.all(held[phase == 0] == 0)
 
+
+
+def test_shields_flow_test_gives_the_bed_particles_outside_the_targets_the_strain_rate_form():
+    # The particles left out of ``ids`` (the resting bed, which has no water in its
+    # neighbour rows) take the strain-rate form without a flow stress; the targets get what
+    # they get with every particle a target, whatever the others are.
+    dx, h = 0.01, 0.015
+    x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
+    n = len(x)
+    depth = np.maximum(0.5 * 24 * dx - z, 0.0)
+    strain_rate_form = (np.arange(n) % 2).astype(np.int8)
+    k = np.where(phase == 1, 0.0, 0.01)
+    strain_rate = np.full(n, 2.0)
+    u, w = np.full(n, 0.3), np.zeros(n)
+
+    def flow_test(ids):
+        outputs = (np.full(n, -1.0), np.full(n, 7, np.int8), np.full(n, -1.0),
+                   np.full(n, -1.0), np.full(n, 7, np.int8))
+        rheology.held_by_water_stress(n, ids, x, z, np.zeros(n, np.int8), 0, phase, 1,
+                                      phase.astype(float), C2, depth, dx, np.full(n, 1.0),
+                                      rho_ref, u, w, k, strain_rate, nb, cnt, 0.0, h, 1000.0,
+                                      1.0e-6, 0.3, np.zeros(n), 0.0, 1.0, strain_rate_form, 1,
+                                      *outputs)
+        return outputs
+
+    targets = np.flatnonzero((phase == 0) | (depth < 2.0 * dx)).astype(np.uint32)
+    left_out = np.setdiff1d(np.arange(n), targets)
+    assert left_out.size == 24 * 10
+    every = flow_test(np.arange(n, dtype=np.uint32))
+    some = flow_test(targets)
+    stress, held, flow_u, flow_w, wet = some
+    assert np.array_equal(held[left_out], strain_rate_form[left_out])
+    assert np.all(stress[left_out] == 0.0) and np.all(wet[left_out] == 0)
+    assert np.all(flow_u[left_out] == 0.0) and np.all(flow_w[left_out] == 0.0)
+    for full, part in zip(every, some):
+        assert np.array_equal(full[targets], part[targets])
+    # the surface row has water within 2h and a flow stress > tau_c = 1.0 Pa: released
+    surface = (phase == 1) & (depth < dx)
+    assert np.all(held[surface] == 0) and np.all(stress[surface] > 1.0)
 
 CLEAR_WATER = {
     "name": "tank", "domain": {"x_min": -0.05, "x_max": 0.25, "z_min": -0.05, "z_max": 0.2},

@@ -12,22 +12,30 @@ that a diagnostic measures exactly what the controller holds. It is plain NumPy 
 state, the same kind of exception to "post uses nothing of the solver" as ``sph.kernel``.
 """
 import numpy as np
+from numba import njit
 
 
+@njit(cache=True)
 def depth_profile(x, z, u, bins, bed: float, dx: float):
     """Depth h(x) [m] and depth-averaged velocity U(x) [m/s] at the bin centres (NaN where a
-    bin holds no water)."""
-    index = np.digitize(x, bins) - 1
+    bin holds no water). A particle at x lies in bin b where bins[b] <= x < bins[b + 1]
+    (``np.digitize``). Compiled: the outflow buffer's depth law calls it at every step."""
     nbin = len(bins) - 1
-    inside = (index >= 0) & (index < nbin)
-    index = index[inside]
     top = np.full(nbin, -np.inf)
-    np.maximum.at(top, index, z[inside])
-    count = np.bincount(index, minlength=nbin)
-    total_u = np.bincount(index, weights=u[inside], minlength=nbin)
-    filled = count > 0
-    depth = np.where(filled, top + 0.5 * dx - bed, np.nan)
-    velocity = np.where(filled, total_u / np.maximum(count, 1), np.nan)
+    count = np.zeros(nbin, dtype=np.int64)
+    total_u = np.zeros(nbin)
+    for i in range(x.size):
+        b = np.searchsorted(bins, x[i], side="right") - 1
+        if 0 <= b < nbin:
+            top[b] = max(top[b], z[i])
+            count[b] += 1
+            total_u[b] += u[i]
+    depth = np.full(nbin, np.nan)
+    velocity = np.full(nbin, np.nan)
+    for b in range(nbin):
+        if count[b] > 0:
+            depth[b] = top[b] + 0.5 * dx - bed
+            velocity[b] = total_u[b] / count[b]
     return 0.5 * (bins[:-1] + bins[1:]), depth, velocity
 
 

@@ -125,6 +125,20 @@ def inflow_crossings(n, kind, fluid_kind, inflow_kind, x, z, mass, x_in, bed, dz
 
 
 @njit(cache=True)
+def strip_water(n, kind, fluid_kind, water_phase, phase, x, z, x_from, x_to, bed):
+    """The indices (int64, ascending) of the water particles with x_from <= x < x_to above
+    the bed z = bed [m]: the strip whose depth the outflow's depth law reads."""
+    found = np.empty(n, dtype=np.int64)
+    count = 0
+    for i in range(n):
+        if (kind[i] == fluid_kind and phase[i] == water_phase and x_from <= x[i] < x_to
+                and z[i] > bed):
+            found[count] = i
+            count += 1
+    return found[:count]
+
+
+@njit(cache=True)
 def outflow_crossings(n, kind, fluid_kind, outflow_kind, water_phase, x, z, u, phase, x_out,
                       width, bed, offset, layer):
     """One pass of the outflow's end of step: fluid past x_out joins the buffer, buffer
@@ -291,6 +305,9 @@ class OutflowBuffer:
         self.bed = float(spec["bed"])
         self.depth = float(spec["depth"])
         self.width = buffer_columns(scene.h, scene.dx) * scene.dx
+        # the dx-wide bins of the strip upstream of x_out that the depth law reads
+        self.strip_bins = (self.x_out - self.width
+                           + scene.dx * np.arange(round(self.width / scene.dx) + 1))
         self.gravity = float(np.hypot(*scene.gravity))
         self.sound_speed = scene.sound_speed
         self.removed = 0
@@ -318,14 +335,14 @@ class OutflowBuffer:
         """Mean over the dx-wide bins of the strip upstream of x_out of the water depth above
         the outlet's bed [m] (NaN if the strip holds no water)."""
         x, z = s.live("x"), s.live("z")
-        strip = ((s.live("kind") == KIND_FLUID) & (s.live("phase") == PHASE_WATER)
-                 & (x >= self.x_out - self.width) & (x < self.x_out) & (z > self.bed))
-        if not strip.any():
+        strip = strip_water(x.size, s.live("kind"), KIND_FLUID, PHASE_WATER, s.live("phase"),
+                            x, z, self.x_out - self.width, self.x_out, self.bed)
+        if strip.size == 0:
             return float("nan")
-        bins = self.x_out - self.width + self.dx * np.arange(round(self.width / self.dx) + 1)
-        _, depth, _ = depth_profile(x[strip], z[strip], np.zeros(int(strip.sum())), bins,
-                                    self.bed, self.dx)
-        return float(np.nanmean(depth))
+        _, depth, _ = depth_profile(x[strip], z[strip], np.zeros(strip.size),
+                                    self.strip_bins, self.bed, self.dx)
+        filled = ~np.isnan(depth)         # np.nanmean's sum, without its overhead (0.1 ms)
+        return float(np.where(filled, depth, 0.0).sum() / filled.sum())
 
     def end_of_step(self, model, s):
         if self.tailgate:

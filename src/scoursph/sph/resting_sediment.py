@@ -81,21 +81,26 @@ def walls_of(woken, neighbours, moving_count, count, near_active):
     return found[:added]
 
 
-@njit(cache=True)
+@njit(parallel=True, cache=True)
 def wake_disturbed(resting_ids, frozen, neighbours, moving_count, resting, woken):
     """Wake the resting particles of ``resting_ids`` that are no longer frozen or have a
     non-wall neighbour that is not: resting[i] = 0 and i written to ``woken``; the others are
-    kept, in order, at the front of resting_ids. Returns (kept, number woken)."""
+    kept, in order, at the front of resting_ids. Returns (kept, number woken). The test runs
+    in parallel, the compaction in order."""
+    disturbed = np.empty(resting_ids.size, dtype=np.int8)
+    for t in prange(resting_ids.size):
+        i = resting_ids[t]
+        moved = frozen[i] != 1
+        k = 0
+        while not moved and k < moving_count[i]:
+            moved = frozen[neighbours[i, k]] != 1
+            k += 1
+        disturbed[t] = 1 if moved else 0
     kept = 0
     count = 0
     for t in range(resting_ids.size):
         i = resting_ids[t]
-        disturbed = frozen[i] != 1
-        for k in range(moving_count[i]):
-            if frozen[neighbours[i, k]] != 1:
-                disturbed = True
-                break
-        if disturbed:
+        if disturbed[t]:
             resting[i] = 0
             woken[count] = i
             count += 1

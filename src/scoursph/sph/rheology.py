@@ -116,7 +116,7 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
 
 
 @njit(parallel=True, cache=True)
-def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
+def held_by_water_stress(n, ids, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
                          depth, surface_layer, mass, rho, u, w, k, strain_rate, neighbours,
                          moving_count, period_x, h, rho_water, nu_water, sqrt_c_mu,
                          friction_velocity2, log_law_weight, critical_stress,
@@ -135,16 +135,23 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
     except, with hold_below_surface = 1 (``surface_transport: bed_load``, whose surface layer
     carries the water's stress), the deeper ones with water neighbours, which the flow holds
     (held = 1: the strain rate that the water within their kernel gives them does not release
-    them); the other particles flow_stress 0 and held 0."""
+    them); the other particles flow_stress 0 and held 0.
+
+    Only the particles ``ids`` (uint32; the targets of the force sweep) are tested against
+    their water neighbours; every other bed particle among 0..n-1 is taken to have none (a
+    resting particle, ``resting_sediment``: its neighbour row holds frozen sediment and walls
+    only) and gets the strain-rate form. With ids = 0..n-1 every particle is tested."""
     for i in prange(n):
         flow_stress[i] = 0.0
         flow_u[i] = 0.0
         flow_w[i] = 0.0
         wet_surface[i] = 0
-        held[i] = 0
+        bed = kind[i] == moving_kind and phase[i] == granular_phase and conc[i] > c_bed
+        held[i] = mc_unclamped_above_cap[i] if bed else 0
+    for a in prange(ids.size):
+        i = ids[a]
         if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
             continue
-        held[i] = mc_unclamped_above_cap[i]
         below_surface = depth[i] >= surface_layer
         if below_surface and not hold_below_surface:
             continue
@@ -161,6 +168,8 @@ def held_by_water_stress(n, x, z, kind, moving_kind, phase, granular_phase, conc
             weights += weight
             weighted_u += weight * u[j]
             weighted_w += weight * w[j]
+            if below_surface and weights > 0.0:
+                break         # held by the flow: one water neighbour decides
         if weights > 0.0 and below_surface:
             held[i] = 1
         elif weights > 0.0:
