@@ -28,7 +28,12 @@ rho g h S = 2.91 Pa):
   numerics and bed density (the pair contact, the multiphase pair, the summation density);
   sand_immobile_t21_set_no_<option> the same without one of the three (contact, multiphase,
   summation); sand_immobile_t21_set_relaxed with the density relaxed towards the number
-  density over 1 s (materials.sand.density_relaxation_time = 1).
+  density over 1 s (materials.sand.density_relaxation_time = 1);
+  sand_immobile_t21_set_relaxed_<probe> with the sand at c >= c2 a wall for k and eps
+  (bed_wall_c2), the water's shifting (shifting), both (bed_wall_c2_shifting), or shifting
+  with the harmonic pair in place of the bed function (no_bed_function_shifting);
+  rigid_wall_function_multiphase: rigid_wall_function with the set's multiphase pair and
+  contact, which act between water particles only there.
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
 measured with ``scoursph.post.channel`` over the snapshots of the last ``--window`` seconds:
 the water depth, the bed stress of the momentum balance rho g h S, the stresses the model puts
@@ -100,6 +105,23 @@ for left_out in T21_OPTIONS:
         CASE_SETTINGS["sand_immobile_bed_function"]
         + [setting for option, settings in T21_OPTIONS.items() if option != left_out
            for setting in settings])
+# the T21 set on the immobile bed with the sand at c >= c2 a wall for k and eps, the water's
+# particle shifting, both, or shifting without the bed function (harmonic pair instead)
+T21_SET_PROBES = {"bed_wall_c2": ["turbulence.bed_as_wall_above=c2"],
+                  "shifting": ["numerics.particle_shifting=4"],
+                  "bed_wall_c2_shifting": ["turbulence.bed_as_wall_above=c2",
+                                           "numerics.particle_shifting=4"],
+                  "no_bed_function_shifting": ["numerics.bed_roughness=0.0",
+                                               "numerics.particle_shifting=4"]}
+# the rigid channel with the set's pair of water particles (one phase: no interface)
+SCENES["rigid_wall_function_multiphase"] = "channel_rigid.yaml"
+CASE_SETTINGS["rigid_wall_function_multiphase"] = (CASE_SETTINGS["rigid_wall_function"]
+                                                   + T21_OPTIONS["multiphase"]
+                                                   + T21_OPTIONS["contact"])
+for probe, settings in T21_SET_PROBES.items():
+    SCENES[f"sand_immobile_t21_set_relaxed_{probe}"] = "channel_sand_bed.yaml"
+    CASE_SETTINGS[f"sand_immobile_t21_set_relaxed_{probe}"] = (
+        CASE_SETTINGS["sand_immobile_t21_set_relaxed"] + settings)
 # the two sand cases with the bed (sand at c >= c2 or c3) a wall for k and eps
 for case in ("sand_immobile_harmonic", "sand_immobile_bed_function"):
     for c in ("c2", "c3"):
