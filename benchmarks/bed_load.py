@@ -77,6 +77,9 @@ VARIANTS = {
     + BED_LOAD + ["numerics.particle_shifting=4"],
     # ... without the pair contact (numerics.pair_contact = 0)
     "multiphase_relaxed_bed_load_no_contact": BED_LOG_LAW + MULTIPHASE + RELAXED + BED_LOAD,
+    # ... with the sand at c >= c2 a wall for k and eps (the channel's log law at theta = 0.1)
+    "multiphase_relaxed_bed_load_bed_wall_c2": BED_LOG_LAW + CONTACT + MULTIPHASE + RELAXED
+    + BED_LOAD + ["turbulence.bed_as_wall_above=c2"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }
