@@ -8,8 +8,9 @@ Home: the solver needs this measure at run time (the outflow buffer's depth law 
 tailgate's toe, ``sph/open_boundaries.py``), and post-processing needs the same measure to
 report the depth those controls hold. ``sph`` may not import ``post`` (DESIGN.md, Sect. 1),
 so the function lives here and ``post.depth`` re-exports it: one definition of the depth, so
-that a diagnostic measures exactly what the controller holds. It is plain NumPy with no solver
-state, the same kind of exception to "post uses nothing of the solver" as ``sph.kernel``.
+that a diagnostic measures exactly what the controller holds. It is a compiled function of
+plain arrays with no solver state, the same kind of exception to "post uses nothing of the
+solver" as ``sph.kernel``.
 """
 import numpy as np
 from numba import njit

@@ -245,9 +245,9 @@ class GranularPhase:
         held_by_flow = self.mc_capped
         if self.flow_test == "shields":
             rheology.held_by_water_stress(
-                n, model.moving_ids, s.x, s.z, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc,
-                self.freeze_above, self.surface_depth, self.surface_layer, s.mass, s.rho,
-                s.u, s.w, s.k, s.strain_rate, model.neighbours,
+                n, model.moving_ids, s.x, s.z, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT,
+                s.conc, self.freeze_above, self.surface_depth, self.surface_layer, s.mass,
+                s.rho, s.u, s.w, s.k, s.strain_rate, model.neighbours,
                 model.moving_count, model.period_x, model.h, self.rho_water,
                 self.water_viscosity, self.sqrt_c_mu, model.bed_friction_velocity2,
                 float(model.bed_roughness > 0.0), self.critical_stress, self.mc_capped,
