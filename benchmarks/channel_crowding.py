@@ -21,14 +21,7 @@ import pandas as pd
 from channel_flow import LENGTH, OUT
 from scoursph.io import read_snapshot, snapshot_count
 from scoursph.post.channel import KIND_FLUID, PHASE_SEDIMENT, PHASE_WATER
-
-
-def nearest_neighbour_distance(x, z, period):
-    """Each particle's distance to its nearest other particle [m], periodic in x."""
-    dx = (x[:, None] - x[None, :] + 0.5 * period) % period - 0.5 * period
-    distance = np.hypot(dx, z[:, None] - z[None, :])
-    np.fill_diagonal(distance, np.inf)
-    return distance.min(axis=1)
+from scoursph.post.clumping import nearest_distances
 
 
 def series(run, dx: float) -> pd.DataFrame:
@@ -39,7 +32,7 @@ def series(run, dx: float) -> pd.DataFrame:
         water = fluid & (s.phase.values == PHASE_WATER)
         sand = fluid & (s.phase.values == PHASE_SEDIMENT)
         x, z = s.x.values[water], s.z.values[water]
-        nearest = nearest_neighbour_distance(x, z, LENGTH) / dx
+        nearest = nearest_distances(x, z, LENGTH) / dx
         top_row = sand & (s.z.values >= -dx) & (s.z.values < 0.0)
         rows.append({"time_s": float(s.attrs["time"]),
                      "water_mean_u_m_s": float(s.u.values[water].mean()),

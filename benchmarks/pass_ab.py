@@ -25,6 +25,7 @@ import pandas as pd
 
 from _scene_steps import SCENES, load_state, run_window
 from scene_throughput import CASES, RESULTS, developed_state
+from scoursph.post.model_cost import median_s
 from scoursph.scene import load_scene
 from scoursph.sph import open_boundaries, resting_sediment, rheology
 from scoursph.sph.granular import GranularPhase
@@ -44,16 +45,6 @@ def baseline_module(src: Path, name: str):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
-
-
-def median_ms(call, calls: int) -> float:
-    call()
-    times = []
-    for _ in range(calls):
-        start = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times)) * 1e3
 
 
 def main():
@@ -117,8 +108,8 @@ def main():
     for name, (current, baseline, per_step) in passes.items():
         times = {"current": [], "baseline": []}
         for _ in range(3):
-            times["current"].append(median_ms(current, args.calls))
-            times["baseline"].append(median_ms(baseline, args.calls))
+            times["current"].append(1e3 * median_s(current, args.calls))
+            times["baseline"].append(1e3 * median_s(baseline, args.calls))
         # the same output: the flow test's arrays, the others' return values
         same = (all(np.array_equal(a, b) for a, b in zip(new_out, old_out))
                 if name == "Shields flow test" else current() == baseline())

@@ -80,16 +80,12 @@ def developed_state(case: str) -> Path:
 
 def state_from_checkpoint(checkpoint: Path, path: Path) -> Path:
     """The live arrays of a checkpoint's particle state, saved to ``path``."""
-    import pickle
-
-    import numpy as np
+    from _scene_steps import save_state
+    from scoursph.io.checkpoints import inspect_checkpoint
     if not checkpoint.exists():
         raise SystemExit(f"{checkpoint} is missing: it is written by the reference profile's "
                          f"T21 run (snakemake --cores 2 --configfile config/reference.yaml)")
-    with open(checkpoint, "rb") as f:
-        pickle.load(f)                     # the header
-        state = pickle.load(f)["state"]
-    np.savez(path, n=state.n, **{name: state.live(name) for name in state.arrays})
+    save_state(path, inspect_checkpoint(checkpoint)["state"])
     return path
 
 

@@ -70,6 +70,19 @@ def read_checkpoint(path, scene_config: dict) -> dict:
         return _unpickled(f, path)
 
 
+def inspect_checkpoint(path) -> dict:
+    """The payload of checkpoint path without the code and scene checks: for reading what a
+    run held (a benchmark's state), never to resume a run. CheckpointError (one line) if it
+    cannot be read."""
+    try:
+        f = open(path, "rb")
+    except OSError as error:
+        raise _unreadable(path, error) from None
+    with f:
+        _unpickled(f, path)          # the header
+        return _unpickled(f, path)
+
+
 def _unreadable(path, error) -> CheckpointError:
     return CheckpointError(f"checkpoint {path} cannot be read ({error})")
 

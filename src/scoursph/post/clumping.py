@@ -16,11 +16,19 @@ from scipy.spatial import cKDTree
 from scoursph.sph.state import KIND_FLUID, PHASE_SEDIMENT, PHASE_WATER
 
 
-def nearest_distances(x: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Distance [m] from each point to its nearest other point."""
+def nearest_distances(x: np.ndarray, z: np.ndarray, period_x: float = 0.0) -> np.ndarray:
+    """Distance [m] from each point to its nearest other point; periodic in x with period
+    period_x [m] if it is > 0."""
     if len(x) < 2:
         return np.full(len(x), np.inf)
-    distances, _ = cKDTree(np.column_stack((x, z))).query(np.column_stack((x, z)), k=2)
+    boxsize = None
+    if period_x > 0.0:
+        # periodic in x only: z shifted to start at 0 in a box too tall to wrap
+        x, z = np.mod(x, period_x), z - z.min()
+        x[x >= period_x] = 0.0       # np.mod of a tiny negative x rounds to the period
+        boxsize = (period_x, 3.0 * z.max() + 1.0)
+    points = np.column_stack((x, z))
+    distances, _ = cKDTree(points, boxsize=boxsize).query(points, k=2)
     return distances[:, 1]
 
 

@@ -115,6 +115,13 @@ def granular_viscosity(n, kind, moving_kind, conc, u, w, p, pore,
         nu[i] = blended_viscosity(conc[i], nu[i], eta_s, eta_mc, c1, c2, c3)
 
 
+@njit(inline="always", cache=True)
+def is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed):
+    """Whether particle i belongs to the bed of the freezing rule: moving sediment with
+    c > c_bed."""
+    return kind[i] == moving_kind and phase[i] == granular_phase and conc[i] > c_bed
+
+
 @njit(parallel=True, cache=True)
 def held_by_water_stress(n, ids, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
                          depth, surface_layer, mass, rho, u, w, k, strain_rate, neighbours,
@@ -146,11 +153,11 @@ def held_by_water_stress(n, ids, x, z, kind, moving_kind, phase, granular_phase,
         flow_u[i] = 0.0
         flow_w[i] = 0.0
         wet_surface[i] = 0
-        bed = kind[i] == moving_kind and phase[i] == granular_phase and conc[i] > c_bed
+        bed = is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed)
         held[i] = mc_unclamped_above_cap[i] if bed else 0
     for a in prange(ids.size):
         i = ids[a]
-        if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
+        if not is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed):
             continue
         below_surface = depth[i] >= surface_layer
         if below_surface and not hold_below_surface:
@@ -193,7 +200,7 @@ def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
     held = 0
     for i in prange(n):
         frozen[i] = 0
-        if kind[i] != moving_kind or phase[i] != granular_phase or conc[i] <= c_bed:
+        if not is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed):
             continue
         if held_by_flow[i] and ax[i] * ax[i] + az[i] * az[i] <= static_limit ** 2:
             frozen[i] = 1

@@ -3,7 +3,7 @@ whose answer is known by construction."""
 import numpy as np
 import pandas as pd
 
-from scoursph.post.clumping import clumping
+from scoursph.post.clumping import clumping, nearest_distances
 
 DX = 0.01
 
@@ -28,3 +28,13 @@ def test_counts_the_clump_and_the_water_in_the_bed():
     # sand top (-0.5 dx), not more than 2 dx
     assert counts == {"water_clumped": 2, "sand_clumped": 0, "water_in_bed": 2,
                       "water_in_bed_clumped": 2}
+
+
+def test_nearest_distances_wrap_across_a_periodic_x_only():
+    # two points 0.02 m apart across the seam of a 0.4 m period, a third 0.3 m above one of
+    # them: periodic in x the pair is nearest (0.02 m); without the period 0.3 m and 0.38 m;
+    # z never wraps (0.3 m stays 0.3 m however tall the column)
+    x = np.array([0.01, 0.39, 0.01])
+    z = np.array([0.0, 0.0, 0.3])
+    assert np.allclose(nearest_distances(x, z, period_x=0.4), [0.02, 0.02, 0.3], atol=1e-12)
+    assert np.allclose(nearest_distances(x, z), [0.3, 0.38, 0.3], atol=1e-12)
