@@ -80,6 +80,10 @@ VARIANTS = {
     # ... with the sand at c >= c2 a wall for k and eps (the channel's log law at theta = 0.1)
     "multiphase_relaxed_bed_load_bed_wall_c2": BED_LOG_LAW + CONTACT + MULTIPHASE + RELAXED
     + BED_LOAD + ["turbulence.bed_as_wall_above=c2"],
+    # ... with the held bed a boundary of the water's continuity (the relative
+    # velocity's normal part only, numerics.bed_continuity = normal, sph/bed_interface.py)
+    "multiphase_relaxed_bed_load_bed_continuity": BED_LOG_LAW + CONTACT + MULTIPHASE
+    + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

@@ -31,7 +31,9 @@ rho g h S = 2.91 Pa):
   density over 1 s (materials.sand.density_relaxation_time = 1);
   sand_immobile_t21_set_relaxed_<probe> with the sand at c >= c2 a wall for k and eps
   (bed_wall_c2), the water's shifting (shifting), both (bed_wall_c2_shifting), or shifting
-  with the harmonic pair in place of the bed function (no_bed_function_shifting);
+  with the harmonic pair in place of the bed function (no_bed_function_shifting), or the
+  held bed a boundary of the water's continuity (bed_continuity,
+  numerics.bed_continuity = normal);
   rigid_wall_function_multiphase: rigid_wall_function with the set's multiphase pair and
   contact, which act between water particles only there.
 Each runs once (one thread, run directories under results/verification/channel_flow/) and is
@@ -112,7 +114,8 @@ T21_SET_PROBES = {"bed_wall_c2": ["turbulence.bed_as_wall_above=c2"],
                   "bed_wall_c2_shifting": ["turbulence.bed_as_wall_above=c2",
                                            "numerics.particle_shifting=4"],
                   "no_bed_function_shifting": ["numerics.bed_roughness=0.0",
-                                               "numerics.particle_shifting=4"]}
+                                               "numerics.particle_shifting=4"],
+                  "bed_continuity": ["numerics.bed_continuity=normal"]}
 # the rigid channel with the set's pair of water particles (one phase: no interface)
 SCENES["rigid_wall_function_multiphase"] = "channel_rigid.yaml"
 CASE_SETTINGS["rigid_wall_function_multiphase"] = (CASE_SETTINGS["rigid_wall_function"]

@@ -233,6 +233,14 @@ SCENE_SCHEMA = {
                     "description": "pair pressure term of Eq. 1: p_i/rho_i^2 + p_j/rho_j^2 "
                                    "(monaghan, the paper's) or (p_i + p_j)/(rho_i rho_j) "
                                    "(colagrossi_landrini); sph/forces.py"},
+                "bed_continuity": {
+                    "enum": ["full", "normal"],
+                    "description": "relative velocity that the continuity equation takes in "
+                                   "a pair of a water particle and a held (frozen or "
+                                   "conveyed) sediment particle: the whole (full, the paper's "
+                                   "Eq. 1) or its component along the bed normal (normal: the "
+                                   "held bed a boundary the water slides along, as the walls' "
+                                   "mirror velocity); sph/bed_interface.py"},
                 "continuity": {
                     "enum": ["mass", "volume"],
                     "description": "neighbour weight of the continuity equation: m_j (mass, "
@@ -415,6 +423,7 @@ NUMERICS_DEFAULTS = {
     "density_diffusion_interface": "same_phase",
     "pressure_term": "monaghan",
     "continuity": "mass",
+    "bed_continuity": "full",
     "interface_viscosity": "harmonic",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",

@@ -165,6 +165,17 @@ def continuity_weight(mass_j, rho_i, volume_j, volume_continuity):
 
 
 @njit(inline="always", cache=True)
+def normal_relative_velocity(du, dw, normal_x, normal_z):
+    """The relative velocity (du, dw) [m/s] of a pair as the continuity equation takes it:
+    whole where (normal_x, normal_z) is zero, its component ((du, dw) . n) n along n where n
+    is a unit bed normal (a water particle with a held sediment particle, ``bed_interface``).
+    Branch-free: |n|^2 is 0 or 1."""
+    along = du * normal_x + dw * normal_z
+    unit = normal_x * normal_x + normal_z * normal_z
+    return du * (1.0 - unit) + along * normal_x, dw * (1.0 - unit) + along * normal_z
+
+
+@njit(inline="always", cache=True)
 def pair_contact(r, radius, coefficient, mass_i, mass_j):
     """The pair contact's acceleration of particle i per metre of x_i - x_j [1/s^2]:
     a_i = coefficient 2 m_j / (m_i + m_j) (1 - r / radius) (x_i - x_j) / r for r < radius,
@@ -181,7 +192,7 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 walls_only_push, local_wall, gravity_x, gravity_z, sound_speed, diffusion_coef,
                 interface, alpha, xsph_coef, contact_radius, contact_coef, pair_contact_radius,
                 pair_contact_coef, wall_nx, wall_nz, wall_extra_nu, bed_nu, bed_weight, ax, az,
-                drho, xsph_u, xsph_w, turbulence):
+                drho, xsph_u, xsph_w, turbulence, bed=None):
     """Rates of change of the non-wall particles ``moving_ids`` (paper's method), and with
     ``turbulence`` those of k and epsilon (Eq. 2).
 
@@ -226,6 +237,11 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
     there, so every term of the pair is (a `continue` on r >= 2h made the sweep 1.39x / 1.41x
     slower on 1 / 2 threads, 97k particles, same-process A/B; results equal to 6e-16).
 
+    bed: None (the default: every pair's continuity takes the whole relative velocity, the
+    paper's Eq. 1), or (normal_x, normal_z) of ``bed_interface.bed_normals``: a pair of two
+    phases whose sediment particle is held (frozen or conveyed) takes the relative velocity's
+    component along that particle's bed normal (``normal_relative_velocity``).
+
     turbulence: None, or the tuple of ``turbulence.KEpsilonTurbulence.force_terms`` (k, eps,
     kind, fluid kind, the velocity gradient, the constants of Eq. 2, the wall function's
     switch and dx, the outputs dk, deps, wall_y, the log-law shear of the momentum wall
@@ -269,6 +285,10 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
             inv_rho_i2 = inv_rho_i * inv_rho_i
             wall_side_i = (max(p_i, 0.0) if walls_only_push else p_i) * inv_rho_i2
             mass_i = mass[i]
+            if bed is not None:
+                normal_x, normal_z = bed
+                normal_x_i = normal_x[i]
+                normal_z_i = normal_z[i]
             acc_x = 0.0
             acc_z = 0.0
             rate = 0.0
@@ -291,8 +311,15 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 dw = w_i - w[j]
                 inv_r2 = 1.0 / (r2 + eps2)
                 inv_rho_mean = 2.0 / (rho_i + rho[j])
+                cross_phase = 0.0 if phase[j] == phase_i else 1.0
+                du_c = du
+                dw_c = dw
+                if bed is not None:
+                    du_c, dw_c = normal_relative_velocity(
+                        du, dw, cross_phase * (normal_x_i + normal_x[j]),
+                        cross_phase * (normal_z_i + normal_z[j]))
                 rate += continuity_weight(mass_j, rho_i, volume[j], volume_continuity) * (
-                    du * cgx + dw * cgz)
+                    du_c * cgx + dw_c * cgz)
                 # pressure (Monaghan) and artificial viscosity
                 approach = min(du * dx + dw * dz, 0.0)
                 pair_pressure = (monaghan_weight * (p_over_rho2_i + p_over_rho2[j])
@@ -300,7 +327,6 @@ def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirro
                 pressure = mass_j * (pair_pressure
                                      - viscosity_scale * approach * inv_r2 * inv_rho_mean)
                 # viscous Laplacian (laplacian_weight 0 with the stress-divergence operator)
-                cross_phase = 0.0 if phase[j] == phase_i else 1.0
                 nu_sum = pair_viscosity_sum(nu_i, nu[j], harmonic_weight * cross_phase)
                 nu_sum += cross_phase * bed_weight * (bed_nu[i] + bed_nu[j] - nu_sum)
                 laplacian = laplacian_weight * viscous_coefficient(

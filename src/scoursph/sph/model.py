@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from . import eos, forces, integrator, shifting, timestep, wall_function, walls
+from . import bed_interface, eos, forces, integrator, shifting, timestep, wall_function, walls
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
 from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
                          allocate_neighbour_table,
@@ -132,6 +132,11 @@ class Model:
         self.log_law_shear = np.zeros(capacity)    # u*/(kappa y) of both [1/s], 0 elsewhere
         if self.wall_roughness > 0.0 or self.bed_roughness > 0.0:
             self.wall_share = wall_function.pair_term_share(scene.dx, self.h)
+        # the held bed a boundary of the water's continuity (``bed_interface``): the held
+        # particles' normals, only in a scene with sediment
+        self.bed_normals = None
+        if self.numerics["bed_continuity"] == "normal" and scene.sediment is not None:
+            self.bed_normals = (np.zeros(capacity), np.zeros(capacity))
         self.slip_sign = -1.0 if self.numerics["wall_slip"] == "no_slip" else 1.0
         self.diffusion_coef = self.numerics["density_diffusion"] * self.h * self.sound_speed
         self.interface_weights = forces.INTERFACE_WEIGHTS[self.numerics["density_diffusion_interface"]]
@@ -323,6 +328,10 @@ class Model:
                 self.neighbours, self.moving_count, self.period_x, self.h, self.dx,
                 self.bed_roughness, self.wall_share, self.bed_nu, self.log_law_shear,
                 self.bed_friction_velocity2)
+        if self.bed_normals is not None:
+            bed_interface.bed_normals(n, self.moving_ids, s.x, s.z, s.phase, s.frozen,
+                                      PHASE_WATER, self.neighbours, self.moving_count,
+                                      self.count, self.h, self.period_x, *self.bed_normals)
         forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad,
                            s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p, s.mass, self.volume,
                            self.p_over_rho2, self.density_excess, s.rho_ref, s.nu,
@@ -336,7 +345,8 @@ class Model:
                            self.contact_radius, self.contact_coef, self.pair_contact_radius,
                            self.pair_contact_coef, s.wall_nx, s.wall_nz,
                            self.wall_extra_nu, self.bed_nu, float(self.bed_roughness > 0.0),
-                           s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, terms)
+                           s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, terms,
+                           self.bed_normals)
         if self.stress_divergence:
             forces.newtonian_stress(n, s.nu, s.dudx, s.dudz, s.dwdx, s.dwdz, s.txx, s.txz, s.tzz)
             forces.stress_divergence_sweep(n, s.x, s.z, self.volume, self.fluid_flag,

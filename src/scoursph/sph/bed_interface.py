@@ -1,0 +1,70 @@
+"""The sediment bed as a boundary of the water's continuity equation
+(``numerics.bed_continuity: normal``; not in the paper, whose Eq. 1 takes the whole relative
+velocity of every pair).
+
+The held bed (sediment frozen by the freezing rule, ``rheology``, or conveyed as the surface
+layer, ``bed_load``: particles that stand still in the force sweep) is a discrete surface that
+the water slides over. For a wall the continuity equation takes the
+mirror velocity, which keeps the fluid's tangential velocity (Adami, Hu & Adams 2012,
+J. Comput. Phys. 231:7057, ``walls``): fluid sliding along a wall sees no divergence. A water
+particle sliding over the bed with the whole relative velocity v_i - v_s does see one: over
+the discrete bed its sum sum_j V_j (v_i - v_j) . grad W_ij rises and falls as it passes each
+bed particle. In the periodic channel over an immobile bed (``docs/granular.md``, "The water's
+continuity at the bed") that divergence, with the bed's log-law pair viscosity, is a linear
+instability of the uniform flow: a wave of about 3.2 dx, travelling downstream at about 0.4
+times the first water row's speed, grows from round-off by 4 decades per second at
+theta = 0.2 under the multiphase pair (0.75 under the paper's pair) until the water near the
+bed crowds (theta >= 0.15) or the bed lifts (theta = 0.4).
+
+With this option a pair of a water particle and a held particle takes, in both particles'
+continuity equations, only the relative velocity's component along the bed normal n at the
+held particle,
+
+    (v_i - v_j)_n = ((v_i - v_j) . n) n,    n = sum_k (x_s - x_k) W_sk / |sum_k (x_s - x_k) W_sk|
+
+over the held particles and walls k beside the held particle s: the outward normal of the bed,
+which the water passing over it does not move (from the water neighbours' positions instead, n
+swung with each particle that passed and fed the same divergence back: the instability grew 4
+times faster). Water that approaches the bed is still compressed and pushed back, water that
+slides along it is not. Pairs within one phase, and pairs with sediment that is not held
+(creeping or suspended, whose motion relative to the water is the flow's), keep the whole
+relative velocity. (Extended to the moving sediment at c >= c2, the bed of the periodic
+channel's bed-load runs mixed into the water at theta = 0.2 and 0.4: 19 and 32 % of the sand
+above the bed by 25-40 s, against 1.6 % at 0.4 with the held bed alone.)
+"""
+from numba import njit, prange
+
+from .kernel import wendland_c2
+from .neighbours import pair_offset
+
+
+@njit(parallel=True, cache=True)
+def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_count, count, h,
+                period_x, normal_x, normal_z):
+    """The unit bed normal n [-] (module docstring) of every held particle of ``ids``
+    (frozen != 0) with a water particle within the kernel's support 2h; zero for every other
+    particle 0..n-1 (so that a pair reads the sum of its two particles' values: the held
+    one's). The rigid neighbours k are the held particles and the walls."""
+    for i in prange(n):
+        normal_x[i] = 0.0
+        normal_z[i] = 0.0
+    for a in prange(ids.size):
+        i = ids[a]
+        if frozen[i] == 0:
+            continue
+        wet = False
+        sum_x = 0.0
+        sum_z = 0.0
+        for m in range(count[i]):
+            j = neighbours[i, m]
+            dx, dz = pair_offset(x, z, i, j, period_x)        # x_s - x_k
+            weight = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
+            if m < moving_count[i] and frozen[j] == 0:       # not held: water within 2h?
+                wet = wet or (phase[j] == water_phase and weight > 0.0)
+                continue
+            sum_x += dx * weight
+            sum_z += dz * weight
+        norm = (sum_x * sum_x + sum_z * sum_z) ** 0.5
+        if wet and norm > 0.0:
+            normal_x[i] = sum_x / norm
+            normal_z[i] = sum_z / norm
