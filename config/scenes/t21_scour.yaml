@@ -48,6 +48,7 @@ materials:
   #   --set materials.sand.density_relaxation_time=0
   #   --set numerics.density_diffusion_interface=own_reference --set numerics.interface_viscosity=arithmetic
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
+  #   --set numerics.bed_continuity=full
   #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
   #   --set inflow.0.regulation=none --set outflow.0.velocity=zero_gradient
   #   --set outflow.0.velocity_profile=depth_mean
@@ -93,10 +94,15 @@ turbulence:
 # and continuity (Colagrossi & Landrini 2003), which gives a water particle in the bed its
 # buoyancy (the paper's pair lets it float there and sink with the bed); the pair contact,
 # which ends the clumps of particles on one point (docs/granular.md, "The multiphase pair";
-# docs/t21_scour.md, "Keeping water and sand apart")
+# docs/t21_scour.md, "Keeping water and sand apart"); the held bed a boundary of the water's
+# continuity, which takes only the normal part of a water-sand pair's relative velocity there
+# (bed_continuity: normal, sph/bed_interface.py; over the immobile bed of the periodic channel
+# the whole relative velocity makes the uniform flow linearly unstable, docs/granular.md,
+# "The water's continuity at the bed")
 numerics: {wall_slip: no_slip, density_diffusion_interface: same_phase,
            interface_viscosity: harmonic, wall_roughness: 0.0045, bed_roughness: 0.0045,
-           pressure_term: colagrossi_landrini, continuity: volume, pair_contact: 0.01}
+           pressure_term: colagrossi_landrini, continuity: volume, pair_contact: 0.01,
+           bed_continuity: normal}
 output:
   end_time: 180.0
   interval: 1.0
