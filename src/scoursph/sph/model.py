@@ -8,6 +8,7 @@ one time step with the two-stage integrator. Both read top to bottom as the algo
     -> geometry sweep (M_i, grad v; [the concentration of Eq. 3])
     -> [component work after geometry]
     -> viscosity (molecular, then each component: eddy viscosity, granular blend)
+    -> [the wall and bed functions' viscosities; the held bed's normals, ``bed_interface``]
     -> force sweep (continuity, momentum, XSPH; [the rates of k and epsilon, Eq. 2])
     -> [component work after the forces, e.g. freezing]
 
