@@ -20,7 +20,7 @@ import pandas as pd
 
 from channel_flow import LENGTH, OUT
 from scoursph.io import read_snapshot, snapshot_count
-from scoursph.post.channel import KIND_FLUID, PHASE_SEDIMENT, PHASE_WATER
+from scoursph.post.channel import KIND_FLUID, PHASE_SEDIMENT, PHASE_WATER, band
 from scoursph.post.clumping import nearest_distances
 
 
@@ -33,7 +33,7 @@ def series(run, dx: float) -> pd.DataFrame:
         sand = fluid & (s.phase.values == PHASE_SEDIMENT)
         x, z = s.x.values[water], s.z.values[water]
         nearest = nearest_distances(x, z, LENGTH) / dx
-        top_row = sand & (s.z.values >= -dx) & (s.z.values < 0.0)
+        top_row = band(s, PHASE_SEDIMENT, -dx, 0.0)
         rows.append({"time_s": float(s.attrs["time"]),
                      "water_mean_u_m_s": float(s.u.values[water].mean()),
                      "water_top_m": float(np.sort(z)[-10:].mean()),

@@ -27,7 +27,7 @@ import pandas as pd
 
 from channel_flow import CASE_SETTINGS, LENGTH, OUT, SCENES, flow_settings, run_case
 from scoursph.io import read_snapshot, snapshot_count
-from scoursph.post.channel import KIND_FLUID, PHASE_SEDIMENT, PHASE_WATER
+from scoursph.post.channel import PHASE_SEDIMENT, PHASE_WATER, band
 
 FIT_RANGE = (1e-13, 1e-4)     # m/s: the w scatter's linear regime (round-off to saturation)
 
@@ -36,10 +36,8 @@ def scatter_series(run, dx: float) -> pd.DataFrame:
     rows = []
     for k in range(snapshot_count(run)):
         s = read_snapshot(run, k)
-        fluid = s.kind.values == KIND_FLUID
-        z = s.z.values
-        row = fluid & (s.phase.values == PHASE_WATER) & (z >= 0.0) & (z < dx)
-        top = fluid & (s.phase.values == PHASE_SEDIMENT) & (z >= -dx) & (z < 0.0)
+        row = band(s, PHASE_WATER, 0.0, dx)
+        top = band(s, PHASE_SEDIMENT, -dx, 0.0)
         order = np.argsort(s.x.values[row] % LENGTH)
         w = s.w.values[row][order]
         spectrum = np.abs(np.fft.rfft(w - w.mean()))

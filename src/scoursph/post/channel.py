@@ -125,13 +125,18 @@ def layer_means(snapshots, name: str, bed_level: float, dz: float, layers: int,
         return height / weight, total / weight
 
 
+def band(snapshot, phase: int, z_low: float, z_high: float) -> np.ndarray:
+    """Mask of the non-wall particles of ``phase`` with z_low <= z < z_high [m]."""
+    z = snapshot.z.values
+    return _material(snapshot, phase) & (z >= z_low) & (z < z_high)
+
+
 def band_mean(snapshots, values, phase: int, z_low: float, z_high: float) -> float:
     """Volume-weighted mean over all ``snapshots`` of ``values(snapshot)`` (an array over
     all particles) at the particles of ``phase`` with z_low <= z < z_high."""
     total = weight = 0.0
     for snap in snapshots:
-        z = snap.z.values
-        keep = _material(snap, phase) & (z >= z_low) & (z < z_high)
+        keep = band(snap, phase, z_low, z_high)
         volume = snap.mass.values[keep] / snap.rho.values[keep]
         total += float(np.sum(volume * np.asarray(values(snap))[keep]))
         weight += float(np.sum(volume))
