@@ -84,6 +84,11 @@ VARIANTS = {
     # velocity's normal part only, numerics.bed_continuity = normal, sph/bed_interface.py)
     "multiphase_relaxed_bed_load_bed_continuity": BED_LOG_LAW + CONTACT + MULTIPHASE
     + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal"],
+    # ... with the conveyed row's spreading (materials.sand.conveyed_spreading = 16,
+    # sph/bed_load.py): its speed corrected down its own concentration gradient
+    "multiphase_relaxed_bed_load_bed_continuity_spreading": BED_LOG_LAW + CONTACT + MULTIPHASE
+    + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
+                            "materials.sand.conveyed_spreading=16"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

@@ -91,3 +91,74 @@ def test_bed_load_without_the_shields_test_is_refused():
         load_scene(SCENES / "sediment_bed_still_water.yaml",
                    ["materials.sand.surface_transport=bed_load",
                     "materials.sand.freeze_flow_test=strain_rate"])
+
+
+# --- the conveyed row's spreading (materials.<sand>.conveyed_spreading) ----------------------
+
+ROW_DX, ROW_H, ROW_N = 0.01, 0.015, 40
+PERIOD = ROW_N * ROW_DX
+
+
+def conveyed_row_over_held_row(displacement):
+    """A periodic row of ROW_N conveyed particles (frozen = 2) at z = 0, spacing ROW_DX, each
+    displaced along x by ``displacement`` [m], over a held row (frozen = 1) at z = -ROW_DX;
+    the neighbour lists within 2h."""
+    from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table,
+                                         build_neighbour_list)
+    lattice = (np.arange(ROW_N) + 0.5) * ROW_DX
+    x = np.concatenate([(lattice + displacement) % PERIOD, lattice])
+    z = np.concatenate([np.zeros(ROW_N), np.full(ROW_N, -ROW_DX)])
+    frozen = np.concatenate([np.full(ROW_N, 2), np.ones(ROW_N)]).astype(np.int8)
+    n = len(x)
+    nb, cnt, moving = allocate_neighbour_table(n, 40)
+    ncx = int(PERIOD / (2 * ROW_H))
+    build_neighbour_list(x, z + 2 * ROW_DX, np.zeros(n, np.int8), 1, n, 0.0, 0.0,
+                         PERIOD / ncx, 2 * ROW_H, ncx, 2, 2 * ROW_H, PERIOD, nb, cnt, moving,
+                         allocate_bins(n, ncx, 2))
+    return x, z, frozen, nb, cnt
+
+
+def spread(x, z, frozen, nb, cnt, coefficient, speed=0.03):
+    n = len(x)
+    convey_u = np.where(frozen == 2, speed, 0.0)
+    convey_w = np.zeros(n)
+    bed_load.spread_conveyed_row(n, frozen, x, z, nb, cnt, ROW_H, PERIOD, ROW_DX, coefficient,
+                                 convey_u, convey_w)
+    return convey_u[:ROW_N], convey_w[:ROW_N]
+
+
+def test_a_uniform_conveyed_row_keeps_the_law_speed():
+    # grad C . e vanishes on a uniform row by symmetry: the law's speed to round-off, and the
+    # held row below (not conveyed) takes no part
+    u, w = spread(*conveyed_row_over_held_row(np.full(ROW_N, 0.3 * ROW_DX)), coefficient=16.0)
+    assert np.max(np.abs(u - 0.03)) < 1e-15 and np.all(w == 0.0)
+
+
+def test_the_spreading_slows_a_particle_that_closes_on_the_one_ahead_and_keeps_the_flux():
+    # particle 10 moved 0.1 dx downstream: nearer 11, farther from 9. It slows, 11 and 9
+    # speed up; the pair corrections are equal and opposite (grad W_ij = -grad W_ji), so the
+    # row's total flux is the uniform row's to round-off
+    displacement = np.zeros(ROW_N)
+    displacement[10] = 0.1 * ROW_DX
+    u, _ = spread(*conveyed_row_over_held_row(displacement), coefficient=16.0)
+    assert u[10] < 0.03 < min(u[9], u[11])
+    assert abs(u.sum() - ROW_N * 0.03) < 1e-14 * ROW_N
+    untouched, _ = spread(*conveyed_row_over_held_row(displacement), coefficient=0.0)
+    assert np.all(untouched == 0.03)
+
+
+def test_the_spreading_damps_a_spacing_wave_and_keeps_the_mean_speed():
+    # a sinusoidal displacement of 0.01 dx, mode 8 of 40 (5 dx, the wavelength that grew in
+    # the periodic channel at theta = 0.4, where it grew by 1.6 decades per second): moved at
+    # the spread speeds for 1 s in steps of 1e-3 s it decays faster than that growth (about
+    # 15 decades here), while the row's mean speed stays 0.03 m/s (the law's flux)
+    lattice = (np.arange(ROW_N) + 0.5) * ROW_DX
+    displacement = 0.01 * ROW_DX * np.sin(2 * np.pi * 8 * lattice / PERIOD)
+    start = np.std(displacement)
+    mean_speeds = []
+    for _ in range(1000):
+        u, _ = spread(*conveyed_row_over_held_row(displacement), coefficient=16.0)
+        mean_speeds.append(u.mean())
+        displacement = displacement + 1e-3 * (u - 0.03)
+    assert np.std(displacement) < 10.0 ** -1.6 * start
+    assert max(abs(s - 0.03) for s in mean_speeds) < 1e-15

@@ -89,6 +89,13 @@ MATERIAL = {
                                         "q* = 3.97 (theta - 0.0495)^1.5 (Wong & Parker "
                                         "2006) or 8 (theta - 0.047)^1.5 (Meyer-Peter & "
                                         "Mueller 1948)"},
+        "conveyed_spreading": {"type": "number", "minimum": 0.0, "default": 0.0,
+                               "description": "A [-] of the conveyed row's spreading "
+                                              "(surface_transport: bed_load): each conveyed "
+                                              "particle's speed times 1 - A h grad C . e over "
+                                              "its conveyed neighbours, so that the row keeps "
+                                              "its spacing (sph/bed_load.py; not in the "
+                                              "paper; 0 = off)"},
         "skip_resting": {"type": "boolean", "default": False,
                          "description": "leave out of the step the frozen bed particles whose "
                                         "neighbours are all frozen or walls: they keep the "

@@ -32,11 +32,30 @@ water at rest e is the direction of the velocity noise, and with |a . e| a 60 de
 (face 56.3 -> 56.9 deg in 1.5 s). Below the surface layer, the bed particles with water
 neighbours are held by the flow (``rheology``: the water's stress is the surface layer's),
 with the full static test.
+
+**Spreading of the conveyed row** (``materials.<sand>.conveyed_spreading`` = A [-], 0 = off;
+not in the paper). A conveyed particle's speed follows the water's stress on it, and that stress
+depends on where it sits among the water particles above it; its pressure does not hold it at
+its spacing, since it moves at u_b whatever the force on it. In the periodic channel at
+theta = 0.4 (dx = 12.5 mm) the row's spacing is then unstable from round-off, a wave of 4 dx
+growing by about 1.6 decades per second until the row breaks up at 7 s; with the speed of every
+particle set to the law's value at theta = 0.4 it does not grow (docs/granular.md, "The conveyed
+row's spacing"). With A > 0 each conveyed particle's speed is corrected down the gradient of the
+conveyed row's concentration, as Fickian shifting moves a particle (Lind et al. 2012, J. Comput.
+Phys. 231:1499, with the diffusion A h U of Sun et al. 2017 at U = u_b):
+
+    u_b,i <- u_b,i (1 - A h grad C_i . e_i),   grad C_i = dx^2 sum_j grad W_ij     [m/s]
+
+over the conveyed neighbours j, the factor held within [0, 2]. A uniform row has grad C . e = 0
+and keeps the law's speed; a particle nearer its neighbour ahead than the one behind slows and
+the pair's corrections are equal and opposite (grad W_ij = -grad W_ji), so a row at one speed
+keeps its total flux while a spacing disturbance diffuses at a rate proportional to A h u_b.
 """
 import math
 
 from numba import njit, prange
 
+from .forces import pair_kernel
 from .integrator import wrap_into_period
 
 CONVEYED = 2            # the value of ``frozen`` that marks a conveyed particle
@@ -87,6 +106,35 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
         convey_u[i] = speed * along_u
         convey_w[i] = speed * along_w
     return conveyed
+
+
+@njit(parallel=True, cache=True)
+def spread_conveyed_row(n, frozen, x, z, neighbours, count, h, period_x, dx, coefficient,
+                        convey_u, convey_w):
+    """The conveyed particles' velocity (convey_u, convey_w) [m/s] times
+    1 - coefficient h grad C_i . e_i, held within [0, 2], e_i its direction and grad C_i =
+    dx^2 sum_j grad W_ij [1/m] over its conveyed neighbours (module docstring, "Spreading of
+    the conveyed row"). Reads only positions, so the result does not depend on the order."""
+    volume = dx * dx
+    for i in prange(n):
+        if frozen[i] != CONVEYED:
+            continue
+        speed = (convey_u[i] * convey_u[i] + convey_w[i] * convey_w[i]) ** 0.5
+        if speed == 0.0:
+            continue
+        gradient_x = 0.0
+        gradient_z = 0.0
+        for m in range(count[i]):
+            j = neighbours[i, m]
+            if frozen[j] != CONVEYED:
+                continue
+            _, _, _, _, _, grad_x, grad_z = pair_kernel(x, z, i, j, period_x, h)
+            gradient_x += volume * grad_x
+            gradient_z += volume * grad_z
+        along = (gradient_x * convey_u[i] + gradient_z * convey_w[i]) / speed
+        factor = min(max(1.0 - coefficient * h * along, 0.0), 2.0)
+        convey_u[i] *= factor
+        convey_w[i] *= factor
 
 
 @njit(parallel=True, cache=True)

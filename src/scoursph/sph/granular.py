@@ -86,6 +86,7 @@ class GranularPhase:
         # surface_transport: bed_load conveys the surface layer the Shields test releases
         self.bed_load = prm["surface_transport"] == "bed_load"
         self.bed_load_law = bed_load.LAWS[prm["bed_load_law"]]
+        self.conveyed_spreading = float(prm["conveyed_spreading"])
         # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress (0
         # without gravity, where no grain has a weight to lift)
         grain_weight = self.critical_stress / float(prm["critical_shields"])
@@ -264,6 +265,11 @@ class GranularPhase:
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale, s.frozen,
                 self.convey_u, self.convey_w)
+            if self.conveyed_spreading > 0.0:
+                bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, model.neighbours,
+                                             model.count, model.h, model.period_x, model.dx,
+                                             self.conveyed_spreading, self.convey_u,
+                                             self.convey_w)
 
     def log_fields(self, model, s) -> dict:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
