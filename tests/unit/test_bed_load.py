@@ -119,10 +119,12 @@ def conveyed_row_over_held_row(displacement):
 
 
 def spread(x, z, frozen, nb, cnt, coefficient, speed=0.03):
+    """The spread speeds of the top row; the bed normal (0, 1), every particle sediment."""
     n = len(x)
     convey_u = np.where(frozen == 2, speed, 0.0)
     convey_w = np.zeros(n)
-    bed_load.spread_conveyed_row(n, frozen, x, z, nb, cnt, ROW_H, PERIOD, ROW_DX, coefficient,
+    bed_load.spread_conveyed_row(n, frozen, x, z, np.ones(n, np.int8), 1, nb, cnt, ROW_H,
+                                 PERIOD, ROW_DX, coefficient, np.zeros(n), np.ones(n),
                                  convey_u, convey_w)
     return convey_u[:ROW_N], convey_w[:ROW_N]
 
@@ -132,6 +134,15 @@ def test_a_uniform_conveyed_row_keeps_the_law_speed():
     # held row below (not conveyed) takes no part
     u, w = spread(*conveyed_row_over_held_row(np.full(ROW_N, 0.3 * ROW_DX)), coefficient=16.0)
     assert np.max(np.abs(u - 0.03)) < 1e-15 and np.all(w == 0.0)
+
+
+def test_the_end_of_a_conveyed_stretch_beside_held_particles_of_its_row_keeps_the_law_speed():
+    # the row's particles 20-39 held (frozen = 1): they count in the row's concentration, so
+    # the conveyed particles beside them see the uniform lattice, not a gap
+    x, z, frozen, nb, cnt = conveyed_row_over_held_row(np.zeros(ROW_N))
+    frozen[20:ROW_N] = 1
+    u, _ = spread(x, z, frozen, nb, cnt, coefficient=16.0)
+    assert np.max(np.abs(u[:20] - 0.03)) < 1e-15 and np.all(u[20:] == 0.0)
 
 
 def test_the_spreading_slows_a_particle_that_closes_on_the_one_ahead_and_keeps_the_flux():
@@ -162,3 +173,10 @@ def test_the_spreading_damps_a_spacing_wave_and_keeps_the_mean_speed():
         displacement = displacement + 1e-3 * (u - 0.03)
     assert np.std(displacement) < 10.0 ** -1.6 * start
     assert max(abs(s - 0.03) for s in mean_speeds) < 1e-15
+
+
+def test_the_spreading_without_the_bed_normals_is_refused():
+    with pytest.raises(SceneError, match=r"'materials\.sand\.conveyed_spreading' > 0 needs "
+                                         r".*'numerics\.bed_continuity' = 'normal'"):
+        load_scene(SCENES / "t21_scour.yaml", ["materials.sand.conveyed_spreading=16",
+                                               "numerics.bed_continuity=full"])

@@ -237,6 +237,13 @@ def _check_consistency(config: dict) -> None:
                              f"'materials.{name}.freeze_unyielded' = true and "
                              f"'materials.{name}.freeze_flow_test' = 'shields' (it conveys "
                              f"the surface layer that the Shields test releases)")
+        if material["conveyed_spreading"] > 0 and (
+                material["surface_transport"] != "bed_load"
+                or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):
+            raise SceneError(f"'materials.{name}.conveyed_spreading' > 0 needs "
+                             f"'materials.{name}.surface_transport' = 'bed_load' and "
+                             f"'numerics.bed_continuity' = 'normal' (it spreads the conveyed "
+                             f"row along the bed that the normals give)")
         if material["density_relaxation_time"] > 0 and material["density_rule"] != "summation":
             raise SceneError(f"'materials.{name}.density_relaxation_time' > 0 needs "
                              f"'materials.{name}.density_rule' = 'summation' (it relaxes the "

@@ -46,8 +46,11 @@ Phys. 231:1499, with the diffusion A h U of Sun et al. 2017 at U = u_b):
 
     u_b,i <- u_b,i (1 - A h grad C_i . e_i),   grad C_i = dx^2 sum_j grad W_ij     [m/s]
 
-over the conveyed neighbours j, the factor held within [0, 2]. A uniform row has grad C . e = 0
-and keeps the law's speed; a particle nearer its neighbour ahead than the one behind slows and
+over the sediment neighbours j in its own row (offset along the bed normal under dx / 2:
+conveyed, held or free, so that the end of a conveyed stretch beside a held particle is not a
+gap; needs ``numerics.bed_continuity: normal`` for the normal), the factor held within [0, 2].
+A uniform row has grad C . e = 0 and keeps the law's speed; a particle nearer its neighbour
+ahead than the one behind slows and
 the pair's corrections are equal and opposite (grad W_ij = -grad W_ji), so a row at one speed
 keeps its total flux while a spacing disturbance diffuses at a rate proportional to A h u_b.
 """
@@ -109,12 +112,14 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
 
 
 @njit(parallel=True, cache=True)
-def spread_conveyed_row(n, frozen, x, z, neighbours, count, h, period_x, dx, coefficient,
-                        convey_u, convey_w):
+def spread_conveyed_row(n, frozen, x, z, phase, sediment_phase, neighbours, moving_count, h,
+                        period_x, dx, coefficient, normal_x, normal_z, convey_u, convey_w):
     """The conveyed particles' velocity (convey_u, convey_w) [m/s] times
     1 - coefficient h grad C_i . e_i, held within [0, 2], e_i its direction and grad C_i =
-    dx^2 sum_j grad W_ij [1/m] over its conveyed neighbours (module docstring, "Spreading of
-    the conveyed row"). Reads only positions, so the result does not depend on the order."""
+    dx^2 sum_j grad W_ij [1/m] over its sediment neighbours in its own row: those whose offset
+    along its bed normal (normal_x, normal_z) (``bed_interface.bed_normals``) is under dx / 2,
+    conveyed, held or free (module docstring, "Spreading of the conveyed row"). Reads only
+    positions, so the result does not depend on the order."""
     volume = dx * dx
     for i in prange(n):
         if frozen[i] != CONVEYED:
@@ -124,11 +129,13 @@ def spread_conveyed_row(n, frozen, x, z, neighbours, count, h, period_x, dx, coe
             continue
         gradient_x = 0.0
         gradient_z = 0.0
-        for m in range(count[i]):
+        for m in range(moving_count[i]):
             j = neighbours[i, m]
-            if frozen[j] != CONVEYED:
+            if phase[j] != sediment_phase:
                 continue
-            _, _, _, _, _, grad_x, grad_z = pair_kernel(x, z, i, j, period_x, h)
+            offset_x, offset_z, _, _, _, grad_x, grad_z = pair_kernel(x, z, i, j, period_x, h)
+            if abs(offset_x * normal_x[i] + offset_z * normal_z[i]) >= 0.5 * dx:
+                continue        # the row below or above
             gradient_x += volume * grad_x
             gradient_z += volume * grad_z
         along = (gradient_x * convey_u[i] + gradient_z * convey_w[i]) / speed

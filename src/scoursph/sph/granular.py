@@ -266,10 +266,11 @@ class GranularPhase:
                 coefficient, critical_shields, self.bed_load_speed_scale, s.frozen,
                 self.convey_u, self.convey_w)
             if self.conveyed_spreading > 0.0:
-                bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, model.neighbours,
-                                             model.count, model.h, model.period_x, model.dx,
-                                             self.conveyed_spreading, self.convey_u,
-                                             self.convey_w)
+                bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
+                                             model.neighbours, model.moving_count, model.h,
+                                             model.period_x, model.dx,
+                                             self.conveyed_spreading, *model.bed_normals,
+                                             self.convey_u, self.convey_w)
 
     def log_fields(self, model, s) -> dict:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
