@@ -118,15 +118,16 @@ def spread_conveyed_row(n, frozen, x, z, phase, sediment_phase, neighbours, movi
     1 - coefficient h grad C_i . e_i, held within [0, 2], e_i its direction and grad C_i =
     dx^2 sum_j grad W_ij [1/m] over its sediment neighbours in its own row: those whose offset
     along its bed normal (normal_x, normal_z) (``bed_interface.bed_normals``) is under dx / 2,
-    conveyed, held or free (module docstring, "Spreading of the conveyed row"). Reads only
-    positions, so the result does not depend on the order."""
+    conveyed, held or free (module docstring, "Spreading of the conveyed row"); a particle
+    without a normal (free when this evaluation's normals were taken) keeps its speed.
+    Reads only positions, so the result does not depend on the order."""
     volume = dx * dx
     for i in prange(n):
         if frozen[i] != CONVEYED:
             continue
         speed = (convey_u[i] * convey_u[i] + convey_w[i] * convey_w[i]) ** 0.5
-        if speed == 0.0:
-            continue
+        if speed == 0.0 or (normal_x[i] == 0.0 and normal_z[i] == 0.0):
+            continue        # no row without a normal (free when the normals were taken)
         gradient_x = 0.0
         gradient_z = 0.0
         for m in range(moving_count[i]):
