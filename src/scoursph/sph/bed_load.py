@@ -40,9 +40,9 @@ its spacing, since it moves at u_b whatever the force on it. In the periodic cha
 theta = 0.4 (dx = 12.5 mm) the row's spacing is then unstable from round-off, a wave of 4 dx
 growing by about 1.6 decades per second until the row breaks up at 7 s; with the speed of every
 particle set to the law's value at theta = 0.4 it does not grow (docs/granular.md, "The conveyed
-row's spacing"). With A > 0 each conveyed particle's speed is corrected down the gradient of the
-conveyed row's concentration, as Fickian shifting moves a particle (Lind et al. 2012, J. Comput.
-Phys. 231:1499, with the diffusion A h U of Sun et al. 2017 at U = u_b):
+row's spacing"). With A > 0 each conveyed particle's speed is corrected down the gradient of its
+row's concentration, as Fickian shifting moves a particle (Lind et al. 2012, J. Comput. Phys.
+231:1499, with the diffusion A h U of Sun et al. 2017 at U = u_b):
 
     u_b,i <- u_b,i (1 - A h grad C_i . e_i),   grad C_i = dx^2 sum_j grad W_ij     [m/s]
 
@@ -50,9 +50,10 @@ over the sediment neighbours j in its own row (offset along the bed normal under
 conveyed, held or free, so that the end of a conveyed stretch beside a held particle is not a
 gap; needs ``numerics.bed_continuity: normal`` for the normal), the factor held within [0, 2].
 A uniform row has grad C . e = 0 and keeps the law's speed; a particle nearer its neighbour
-ahead than the one behind slows and
-the pair's corrections are equal and opposite (grad W_ij = -grad W_ji), so a row at one speed
-keeps its total flux while a spacing disturbance diffuses at a rate proportional to A h u_b.
+ahead than the one behind slows, and the corrections of a pair are equal and opposite
+(grad W_ij = -grad W_ji), so a conveyed row at one speed keeps its total flux while a spacing
+disturbance diffuses at a rate proportional to A h u_b. A = 16 is the smallest of 1, 4 and 16
+at which the channel's row grew no faster than with one speed for all (docs/granular.md).
 """
 import math
 
