@@ -8,6 +8,8 @@ import pytest
 
 from scoursph.scene import SceneError, load_scene
 from scoursph.sph import bed_load
+from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table,
+                                     build_neighbour_list)
 
 from ..conftest import SCENES
 
@@ -103,8 +105,6 @@ def conveyed_row_over_held_row(displacement):
     """A periodic row of ROW_N conveyed particles (frozen = 2) at z = 0, spacing ROW_DX, each
     displaced along x by ``displacement`` [m], over a held row (frozen = 1) at z = -ROW_DX;
     the neighbour lists within 2h."""
-    from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table,
-                                         build_neighbour_list)
     lattice = (np.arange(ROW_N) + 0.5) * ROW_DX
     x = np.concatenate([(lattice + displacement) % PERIOD, lattice])
     z = np.concatenate([np.zeros(ROW_N), np.full(ROW_N, -ROW_DX)])
