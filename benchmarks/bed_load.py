@@ -89,6 +89,12 @@ VARIANTS = {
     "multiphase_relaxed_bed_load_bed_continuity_spreading": BED_LOG_LAW + CONTACT + MULTIPHASE
     + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
                             "materials.sand.conveyed_spreading=16"],
+    # ... with the static test leaving out the push into the bed (materials.sand.static_test
+    # = bed_contact, sph/rheology.py): the set of t21_scour.yaml
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact": BED_LOG_LAW + CONTACT
+    + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
+                                         "materials.sand.conveyed_spreading=16",
+                                         "materials.sand.static_test=bed_contact"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

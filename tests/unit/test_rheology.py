@@ -192,9 +192,37 @@ def test_freezing_rule():
     az = np.array([0.1, 0.0, 1.0, 0.0, 0.0, 0.0])           # |a| of particle 2 = 3.07 > 3
     kind = np.zeros(6, dtype=np.int8)
     frozen = np.ones(6, dtype=np.int8)
+    no_normal = np.zeros(6)
     held = rheology.freeze_unyielded(6, kind, 0, phase, 1, conc, C2, capped, ax, az, limit,
-                                     frozen)
+                                     no_normal, no_normal, frozen)
     assert list(frozen) == [1, 0, 0, 0, 0, 1] and held == 2
+
+
+def test_bed_contact_static_test_leaves_out_the_push_into_the_bed():
+    # static_test: bed_contact. Five surface particles of a flat bed (outward normal +z), the
+    # limit g' sin phi = 3 m/s^2: the part of a that pushes into the bed is carried by the
+    # grains below (held however large), a pull out of the bed or a tangential part beyond
+    # the limit releases; a particle without a normal (the sixth) keeps the whole |a|.
+    limit = 3.0
+    ax = np.array([0.0, 2.9, 3.1, 0.0, 2.5, 0.0])
+    az = np.array([-4.0, -4.0, -1.0, 3.1, 2.0, -3.1])
+    normal_x = np.zeros(6)
+    normal_z = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 0.0])
+    ones = np.ones(6, dtype=np.int8)
+    frozen = np.zeros(6, dtype=np.int8)
+    held = rheology.freeze_unyielded(6, np.zeros(6, dtype=np.int8), 0, ones, 1, np.ones(6), C2,
+                                     ones, ax, az, limit, normal_x, normal_z, frozen)
+    assert list(frozen) == [1, 1, 0, 0, 0, 0] and held == 2
+    # on a 60 deg face (outward normal tilted 60 deg from +z), the unsupported weight
+    # a = (0, -4) loads the friction cone with its part along the face, 4 sin 60 = 3.46 > 3
+    face = np.radians(60.0)
+    frozen[:] = 0
+    rheology.freeze_unyielded(1, np.zeros(1, dtype=np.int8), 0, ones, 1, np.ones(1), C2, ones,
+                              np.zeros(1), np.array([-4.0]), limit, np.array([np.sin(face)]),
+                              np.array([np.cos(face)]), frozen)
+    assert frozen[0] == 0
+    assert rheology.frictional_acceleration2(0.0, -4.0, np.sin(face), np.cos(face)) == \
+        pytest.approx((4.0 * np.sin(face)) ** 2, rel=1e-12)
 
 
 @pytest.mark.parametrize("hold_below", [0, 1], ids=["creep", "bed_load"])

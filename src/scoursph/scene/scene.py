@@ -244,6 +244,13 @@ def _check_consistency(config: dict) -> None:
                              f"'materials.{name}.surface_transport' = 'bed_load' and "
                              f"'numerics.bed_continuity' = 'normal' (it spreads the conveyed "
                              f"row along the bed that the normals give)")
+        if material["static_test"] == "bed_contact" and (
+                not material["freeze_unyielded"]
+                or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):
+            raise SceneError(f"'materials.{name}.static_test' = 'bed_contact' needs "
+                             f"'materials.{name}.freeze_unyielded' = true and "
+                             f"'numerics.bed_continuity' = 'normal' (it reads the held "
+                             f"bed's normals)")
         if material["density_relaxation_time"] > 0 and material["density_rule"] != "summation":
             raise SceneError(f"'materials.{name}.density_relaxation_time' > 0 needs "
                              f"'materials.{name}.density_rule' = 'summation' (it relaxes the "

@@ -93,9 +93,17 @@ MATERIAL = {
                                "description": "A [-] of the conveyed row's spreading "
                                               "(surface_transport: bed_load): each conveyed "
                                               "particle's speed times 1 - A h grad C . e over "
-                                              "its conveyed neighbours, so that the row keeps "
-                                              "its spacing (sph/bed_load.py; not in the "
-                                              "paper; 0 = off)"},
+                                              "the sediment neighbours in its own row, so "
+                                              "that the row keeps its spacing "
+                                              "(sph/bed_load.py; not in the paper; 0 = off)"},
+        "static_test": {"enum": ["magnitude", "bed_contact"], "default": "magnitude",
+                        "description": "the static half of the freezing rule: the whole "
+                                       "acceleration a that holds a bed particle within "
+                                       "g' sin phi (magnitude), or, for a held particle of the "
+                                       "bed surface, a less its part along the bed normal "
+                                       "that pushes it into the bed, which the grains below "
+                                       "carry (bed_contact, sph/rheology.py; not in the "
+                                       "paper; needs numerics.bed_continuity: normal)"},
         "skip_resting": {"type": "boolean", "default": False,
                          "description": "leave out of the step the frozen bed particles whose "
                                         "neighbours are all frozen or walls: they keep the "

@@ -87,6 +87,9 @@ class GranularPhase:
         self.bed_load = prm["surface_transport"] == "bed_load"
         self.bed_load_law = bed_load.LAWS[prm["bed_load_law"]]
         self.conveyed_spreading = float(prm["conveyed_spreading"])
+        # static_test: bed_contact reads the held bed's normals; magnitude a zero normal
+        self.static_contact = prm["static_test"] == "bed_contact"
+        self.no_normal = np.zeros(0)
         # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress (0
         # without gravity, where no grain has a weight to lift)
         grain_weight = self.critical_stress / float(prm["critical_shields"])
@@ -180,6 +183,8 @@ class GranularPhase:
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
             self.mc_capped = np.zeros(capacity, dtype=np.int8)
+            if not self.static_contact:
+                self.no_normal = np.zeros(capacity)
             self.pore = np.zeros(capacity)
             if self.skeleton_model is not None:
                 self.skeleton = np.zeros(capacity)
@@ -257,7 +262,9 @@ class GranularPhase:
             held_by_flow = self.held_by_stress
         self.frozen_count = rheology.freeze_unyielded(
             n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
-            held_by_flow, s.ax, s.az, self.static_limit, s.frozen)
+            held_by_flow, s.ax, s.az, self.static_limit,
+            *(model.bed_normals if self.static_contact else (self.no_normal, self.no_normal)),
+            s.frozen)
         if self.bed_load:
             coefficient, critical_shields = self.bed_load_law
             self.conveyed_count = bed_load.convey_released_surface(

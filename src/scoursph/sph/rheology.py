@@ -24,6 +24,13 @@ c_i > c3 with freeze_above: c3) is held at rest when it is unyielded in both sen
     to hold it) is within the Coulomb friction cone of its submerged weight,
     |a_i| <= g' sin phi with g' = |g| (1 - rho_pore / rho_g). On an infinite cohesionless
     slope of angle theta at rest, |a_i| = g' sin theta, so this is theta <= phi.
+    With ``static_test: bed_contact`` (not in the paper; docs/granular.md, "The static test at
+    the bed surface") a held particle of the bed surface, which has an outward bed normal n
+    (``bed_interface.bed_normals``), leaves out the part of a_i along n that pushes it into
+    the bed: |a_i - min(a_i . n, 0) n| <= g' sin phi. At the water-sand interface the SPH
+    pressure carries only part of the top row's submerged weight; the rest, |a| = 2.7-2.9
+    m/s^2 on a flat bed at dx = 12.5 mm against g' sin phi = 3.2 m/s^2, points into the bed,
+    where the grains below carry it by contact, and does not load the friction cone.
 The flow half reads the strain rate (``freeze_flow_test: strain_rate``, above) or, with
 ``freeze_flow_test: shields``, for the grains of the bed surface, the stress of the water on
 them (not in the paper; see docs/granular.md): a bed particle of the surface layer (its
@@ -187,22 +194,36 @@ def held_by_water_stress(n, ids, x, z, kind, moving_kind, phase, granular_phase,
             held[i] = 1 if flow_stress[i] <= critical_stress else 0
 
 
+@njit(inline="always", cache=True)
+def frictional_acceleration2(ax, az, normal_x, normal_z):
+    """|a - min(a . n, 0) n|^2 [m^2/s^4]: the acceleration a that the hold must cancel, less its
+    part along the outward bed normal n that pushes into the bed (``static_test:
+    bed_contact``, module docstring); with n = 0 (no normal), |a|^2."""
+    into = min(ax * normal_x + az * normal_z, 0.0)
+    tangential_x = ax - into * normal_x
+    tangential_z = az - into * normal_z
+    return tangential_x * tangential_x + tangential_z * tangential_z
+
+
 @njit(parallel=True, cache=True)
 def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
-                     held_by_flow, ax, az, static_limit, frozen):
+                     held_by_flow, ax, az, static_limit, normal_x, normal_z, frozen):
     """Freezing rule: frozen = 1 for unyielded bed particles (module docstring).
 
     A bed particle is sediment with c > c_bed (c2 or c3, ``freeze_above``). It is held if the
     flow holds it (held_by_flow = 1: its uncapped Eq. 4 exceeds eta_max, or the water's
-    stress on it is below the critical Shields stress) and |a| <= static_limit = g' sin phi
-    [m/s^2]. Returns the number held.
+    stress on it is below the critical Shields stress) and |a - min(a . n, 0) n| <=
+    static_limit = g' sin phi [m/s^2], n its outward bed normal (``static_test:
+    bed_contact``) or zero (the whole |a|: ``static_test: magnitude``, and every particle
+    without a normal). Returns the number held.
     """
     held = 0
     for i in prange(n):
         frozen[i] = 0
         if not is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed):
             continue
-        if held_by_flow[i] and ax[i] * ax[i] + az[i] * az[i] <= static_limit ** 2:
+        if held_by_flow[i] and frictional_acceleration2(
+                ax[i], az[i], normal_x[i], normal_z[i]) <= static_limit ** 2:
             frozen[i] = 1
             held += 1
     return held
