@@ -176,3 +176,22 @@ def test_slopes_keep_their_verdicts_with_the_bed_load_surface(tmp_path_factory, 
     moved = displacement(*steep_bed_load)
     assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
     assert abs(face_angle(steep[1]) - face_angle(steep_bed_load[1])) < 1.0
+
+
+BED_CONTACT = ("numerics.bed_continuity=normal", "materials.sand.static_test=bed_contact")
+
+
+def test_slopes_keep_their_verdicts_with_the_bed_contact_static_test(tmp_path_factory):
+    """static_test: bed_contact (T21's bed set with the bed-load surface) leaves out of a held
+    surface particle's static test the push into the bed. The mild bank still holds (the
+    criterion above: measured 0.42 dx in 1.5 s) and the steep one still fails, more slowly: by
+    the criteria above at 5 s rather than 1.5 s (measured 1.20 dx, 20 particles beyond 0.5 dx,
+    face 56.3 -> 48.1 deg in 5 s; at 1.5 s 0.89 dx, 8 particles, 51.5 deg; with the whole |a|
+    1.50 dx, 34 particles, 46.6 deg in 5 s)."""
+    mild = run(tmp_path_factory, "sediment_slope_mild", BED_LOAD, *BED_CONTACT)
+    assert displacement(*mild).max() < 0.5 * DX
+    steep = run(tmp_path_factory, "sediment_slope_steep", BED_LOAD, *BED_CONTACT,
+                "output.end_time=5.0", "output.interval=0.5")
+    moved = displacement(*steep)
+    assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
+    assert face_angle(steep[1]) < face_angle(steep[0]) - 4.0
