@@ -95,6 +95,13 @@ VARIANTS = {
     + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
                                          "materials.sand.conveyed_spreading=16",
                                          "materials.sand.static_test=bed_contact"],
+    # ... with the conveyed path on the held bed's tangent (materials.sand.conveyed_path =
+    # bed_tangent, sph/bed_load.py)
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_tangent": BED_LOG_LAW + CONTACT
+    + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
+                                         "materials.sand.conveyed_spreading=16",
+                                         "materials.sand.static_test=bed_contact",
+                                         "materials.sand.conveyed_path=bed_tangent"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

@@ -64,9 +64,10 @@ def test_released_surface_particles_are_conveyed_while_their_path_is_inside_the_
     scale = bed_load.speed_scale(2650.0, 1000.0, 1990.0, (0.0, -G), D50, 0.01)
     convey_u, convey_w = np.full(7, 9.0), np.full(7, 9.0)
     coefficient, theta_c = bed_load.LAWS["wong_parker"]
+    no_normal = np.zeros(7)
     conveyed = bed_load.convey_released_surface(
         7, wet, stress, critical, ax, az, limit, flow_u, flow_w, to_shields, coefficient,
-        theta_c, scale, frozen, convey_u, convey_w)
+        theta_c, scale, no_normal, no_normal, frozen, convey_u, convey_w)
     assert list(frozen) == [1, 0, 2, 0, 2, 2, 0] and conveyed == 3
     speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
     for i in (2, 5):
@@ -74,6 +75,35 @@ def test_released_surface_particles_are_conveyed_while_their_path_is_inside_the_
         assert convey_w[i] == pytest.approx(speed * 0.04 / speed_of_water, rel=1e-9)
     others = [0, 1, 3, 4, 6]
     assert np.all(convey_u[others] == 0.0) and np.all(convey_w[others] == 0.0)
+
+
+def test_conveyed_path_on_the_bed_tangent():
+    # conveyed_path: bed_tangent. Three released particles at theta = 0.2 under water moving
+    # at (0.3, 0.04) m/s: on a flat bed (n = +z) the path is horizontal at the law's speed; on
+    # a bed sloping down at 10 deg it follows the slope; with the water moving along n alone
+    # nothing is conveyed (the freezing rule's state, 0, stays).
+    critical = 0.047 * 1650.0 * G * D50
+    to_shields = 1.0 / (1650.0 * G * D50)
+    wet = np.ones(3, dtype=np.int8)
+    stress = np.full(3, 0.2) / to_shields
+    slope = math.radians(10.0)
+    normal_x = np.array([0.0, math.sin(slope), 0.0])
+    normal_z = np.array([1.0, math.cos(slope), 1.0])
+    flow_u = np.array([0.3, 0.3, 0.0])
+    flow_w = np.array([0.04, 0.04, 0.5])
+    frozen = np.zeros(3, dtype=np.int8)
+    convey_u, convey_w = np.zeros(3), np.zeros(3)
+    scale = bed_load.speed_scale(2650.0, 1000.0, 1990.0, (0.0, -G), D50, 0.01)
+    coefficient, theta_c = bed_load.LAWS["wong_parker"]
+    conveyed = bed_load.convey_released_surface(
+        3, wet, stress, critical, np.zeros(3), np.zeros(3), 3.0, flow_u, flow_w, to_shields,
+        coefficient, theta_c, scale, normal_x, normal_z, frozen, convey_u, convey_w)
+    speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
+    assert conveyed == 2 and list(frozen) == [2, 2, 0]
+    assert convey_u[0] == pytest.approx(speed, rel=1e-12) and convey_w[0] == 0.0
+    assert convey_u[1] == pytest.approx(speed * math.cos(slope), rel=1e-12)
+    assert convey_w[1] == pytest.approx(-speed * math.sin(slope), rel=1e-12)
+    assert convey_u[2] == 0.0 and convey_w[2] == 0.0
 
 
 def test_conveyed_particles_move_at_their_speed_and_wrap_the_period():

@@ -244,6 +244,13 @@ def _check_consistency(config: dict) -> None:
                              f"'materials.{name}.surface_transport' = 'bed_load' and "
                              f"'numerics.bed_continuity' = 'normal' (it spreads the conveyed "
                              f"row along the bed that the normals give)")
+        if material["conveyed_path"] == "bed_tangent" and (
+                material["surface_transport"] != "bed_load"
+                or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):
+            raise SceneError(f"'materials.{name}.conveyed_path' = 'bed_tangent' needs "
+                             f"'materials.{name}.surface_transport' = 'bed_load' and "
+                             f"'numerics.bed_continuity' = 'normal' (it projects the path on "
+                             f"the tangent of the held bed's normals)")
         if material["static_test"] == "bed_contact" and (
                 not material["freeze_unyielded"]
                 or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):

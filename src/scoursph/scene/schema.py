@@ -96,6 +96,12 @@ MATERIAL = {
                                               "the sediment neighbours in its own row, so "
                                               "that the row keeps its spacing "
                                               "(sph/bed_load.py; not in the paper; 0 = off)"},
+        "conveyed_path": {"enum": ["flow", "bed_tangent"], "default": "flow",
+                          "description": "the path of a conveyed particle (surface_transport: "
+                                         "bed_load): the water's near-bed direction (flow), "
+                                         "or its projection on the held bed's tangent "
+                                         "(bed_tangent, sph/bed_load.py; not in the paper; "
+                                         "needs numerics.bed_continuity: normal)"},
         "static_test": {"enum": ["magnitude", "bed_contact"], "default": "magnitude",
                         "description": "the static half of the freezing rule: the whole "
                                        "acceleration a that holds a bed particle within "

@@ -33,6 +33,13 @@ water at rest e is the direction of the velocity noise, and with |a . e| a 60 de
 neighbours are held by the flow (``rheology``: the water's stress is the surface layer's),
 with the full static test.
 
+**The conveyed path** (``materials.<sand>.conveyed_path``, not in the paper): along the water's
+direction e itself (``flow``), or along its projection on the bed's tangent (``bed_tangent``,
+e - (e . n) n normalised, n the outward bed normal of ``bed_interface.bed_normals``; needs
+``numerics.bed_continuity: normal``): a row of grains rolling and sliding on the bed stays on
+it, where the water's vertical velocity over the discrete bed would move it into the held
+rows or off them (docs/granular.md, "The conveyed path").
+
 **Spreading of the conveyed row** (``materials.<sand>.conveyed_spreading`` = A [-], 0 = off;
 not in the paper). A conveyed particle's speed follows the water's stress on it, and that stress
 depends on where it sits among the water particles above it; its pressure does not hold it at
@@ -79,13 +86,17 @@ def bed_load_number(theta, coefficient, critical_shields):
 @njit(parallel=True, cache=True)
 def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az,
                             static_limit, flow_u, flow_w, stress_to_shields, coefficient,
-                            critical_shields, speed_scale, frozen, convey_u, convey_w):
+                            critical_shields, speed_scale, normal_x, normal_z, frozen,
+                            convey_u, convey_w):
     """The surface-layer bed particles under water (wet_surface = 1, from
     ``rheology.held_by_water_stress``, which also gives the water's stress flow_stress [Pa]
     on them and the kernel mean (flow_u, flow_w) [m/s] of its velocity) that the Shields test
     released (flow_stress > critical_stress) and the water moves (|(flow_u, flow_w)| > 0): with
     e = (flow_u, flow_w) / |(flow_u, flow_w)|, conveyed (frozen = 2) at u_b e [m/s] if
-    |a . e| <= static_limit [m/s^2], else free (frozen = 0, Eqs. 4-6). Module docstring;
+    |a . e| <= static_limit [m/s^2], else free (frozen = 0, Eqs. 4-6). With a bed normal n
+    (normal_x, normal_z; ``conveyed_path: bed_tangent``, zero otherwise) e is first projected
+    on the bed's tangent, e - (e . n) n, and normalised; a particle whose water moves along n
+    alone keeps the freezing rule's state. Module docstring;
     stress_to_shields = 1 / ((rho_s - rho_w) |g| d50) [1/Pa], speed_scale = sqrt((s - 1) |g|
     d50^3) / ((1 - n) dx) [m/s]. The particles the Shields test holds keep the freezing
     rule's state (the full static test). convey_u, convey_w are zero for every particle not
@@ -96,10 +107,13 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
         convey_w[i] = 0.0
         if wet_surface[i] == 0 or flow_stress[i] <= critical_stress:
             continue
-        norm = (flow_u[i] * flow_u[i] + flow_w[i] * flow_w[i]) ** 0.5
+        into_normal = flow_u[i] * normal_x[i] + flow_w[i] * normal_z[i]
+        path_u = flow_u[i] - into_normal * normal_x[i]
+        path_w = flow_w[i] - into_normal * normal_z[i]
+        norm = (path_u * path_u + path_w * path_w) ** 0.5
         if norm == 0.0:
             continue
-        along_u, along_w = flow_u[i] / norm, flow_w[i] / norm
+        along_u, along_w = path_u / norm, path_w / norm
         along = ax[i] * along_u + az[i] * along_w
         if along * along > static_limit * static_limit:
             continue        # free: the freezing rule left it at 0 (released)

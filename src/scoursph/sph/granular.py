@@ -89,6 +89,8 @@ class GranularPhase:
         self.conveyed_spreading = float(prm["conveyed_spreading"])
         # static_test: bed_contact reads the held bed's normals; magnitude a zero normal
         self.static_contact = prm["static_test"] == "bed_contact"
+        # conveyed_path: bed_tangent projects the conveyed row's path on the held bed's tangent
+        self.tangent_path = prm["conveyed_path"] == "bed_tangent"
         self.no_normal = np.zeros(0)
         # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress (0
         # without gravity, where no grain has a weight to lift)
@@ -183,8 +185,7 @@ class GranularPhase:
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
             self.mc_capped = np.zeros(capacity, dtype=np.int8)
-            if not self.static_contact:
-                self.no_normal = np.zeros(capacity)
+            self.no_normal = np.zeros(capacity)
             self.pore = np.zeros(capacity)
             if self.skeleton_model is not None:
                 self.skeleton = np.zeros(capacity)
@@ -270,8 +271,9 @@ class GranularPhase:
             self.conveyed_count = bed_load.convey_released_surface(
                 n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
-                coefficient, critical_shields, self.bed_load_speed_scale, s.frozen,
-                self.convey_u, self.convey_w)
+                coefficient, critical_shields, self.bed_load_speed_scale,
+                *(model.bed_normals if self.tangent_path else (self.no_normal, self.no_normal)),
+                s.frozen, self.convey_u, self.convey_w)
             if self.conveyed_spreading > 0.0:
                 bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
                                              model.neighbours, model.moving_count, model.h,
