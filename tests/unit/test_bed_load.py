@@ -210,3 +210,14 @@ def test_the_spreading_without_the_bed_normals_is_refused():
                                          r".*'numerics\.bed_continuity' = 'normal'"):
         load_scene(SCENES / "t21_scour.yaml", ["materials.sand.conveyed_spreading=16",
                                                "numerics.bed_continuity=full"])
+
+
+@pytest.mark.parametrize("setting, key", [
+    ("materials.sand.conveyed_path=bed_tangent", r"'materials\.sand\.conveyed_path' = "
+                                                 r"'bed_tangent' needs"),
+    ("materials.sand.static_test=bed_contact", r"'materials\.sand\.static_test' = "
+                                               r"'bed_contact' needs")])
+def test_the_bed_normal_options_without_the_bed_normals_are_refused(setting, key):
+    with pytest.raises(SceneError, match=key + r".*'numerics\.bed_continuity' = 'normal'"):
+        load_scene(SCENES / "t21_scour.yaml", [setting, "materials.sand.conveyed_spreading=0",
+                                               "numerics.bed_continuity=full"])
