@@ -27,8 +27,9 @@ face steeper than phi, or a neighbour it runs into, frees it and it moves by Eqs
 without this option; the normal part of the reaction that holds it on the bed does not. (At
 the water-sand interface the SPH pressure carries only part of the top row's submerged
 weight: |a| is 2.1-2.9 m/s^2 in the periodic channel at dx = 12.5 mm, against g' sin phi =
-3.2 m/s^2.) The surface particles that the Shields test holds keep the full test: under
-water at rest e is the direction of the velocity noise, and with |a . e| a 60 deg bank held
+3.2 m/s^2.) The surface particles that the Shields test holds keep the full test (less the
+push into the bed with ``static_test: bed_contact``, ``rheology``): under water at rest e is
+the direction of the velocity noise, and with |a . e| a 60 deg bank held
 (face 56.3 -> 56.9 deg in 1.5 s). Below the surface layer, the bed particles with water
 neighbours are held by the flow (``rheology``: the water's stress is the surface layer's),
 with the full static test.
