@@ -207,6 +207,15 @@ def _check_resolved(config: dict) -> None:
                 f"{thickness / MIN_PARTICLES_ACROSS:.4g} m)")
 
 
+def _needs_bed_normals(setting: str, prerequisite: str, prerequisite_met: bool,
+                       bed_normals: bool, reason: str) -> None:
+    """A material option that reads the held bed's normals (``sph/bed_interface.py``) needs
+    ``numerics.bed_continuity: normal``, which computes them, and its own prerequisite."""
+    if not (prerequisite_met and bed_normals):
+        raise SceneError(f"{setting} needs {prerequisite} and 'numerics.bed_continuity' = "
+                         f"'normal' ({reason})")
+
+
 def _check_consistency(config: dict) -> None:
     _check_resolved(config)
     d = config["domain"]
@@ -237,27 +246,23 @@ def _check_consistency(config: dict) -> None:
                              f"'materials.{name}.freeze_unyielded' = true and "
                              f"'materials.{name}.freeze_flow_test' = 'shields' (it conveys "
                              f"the surface layer that the Shields test releases)")
-        if material["conveyed_spreading"] > 0 and (
-                material["surface_transport"] != "bed_load"
-                or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):
-            raise SceneError(f"'materials.{name}.conveyed_spreading' > 0 needs "
-                             f"'materials.{name}.surface_transport' = 'bed_load' and "
-                             f"'numerics.bed_continuity' = 'normal' (it spreads the conveyed "
-                             f"row along the bed that the normals give)")
-        if material["conveyed_path"] == "bed_tangent" and (
-                material["surface_transport"] != "bed_load"
-                or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):
-            raise SceneError(f"'materials.{name}.conveyed_path' = 'bed_tangent' needs "
-                             f"'materials.{name}.surface_transport' = 'bed_load' and "
-                             f"'numerics.bed_continuity' = 'normal' (it projects the path on "
-                             f"the tangent of the held bed's normals)")
-        if material["static_test"] == "bed_contact" and (
-                not material["freeze_unyielded"]
-                or config.get("numerics", {}).get("bed_continuity", "full") != "normal"):
-            raise SceneError(f"'materials.{name}.static_test' = 'bed_contact' needs "
-                             f"'materials.{name}.freeze_unyielded' = true and "
-                             f"'numerics.bed_continuity' = 'normal' (it reads the held "
-                             f"bed's normals)")
+        bed_normals = config.get("numerics", {}).get("bed_continuity", "full") == "normal"
+        bed_load = material["surface_transport"] == "bed_load"
+        if material["conveyed_spreading"] > 0:
+            _needs_bed_normals(f"'materials.{name}.conveyed_spreading' > 0",
+                               f"'materials.{name}.surface_transport' = 'bed_load'", bed_load,
+                               bed_normals, "it spreads the conveyed row along the bed that "
+                                            "the normals give")
+        if material["conveyed_path"] == "bed_tangent":
+            _needs_bed_normals(f"'materials.{name}.conveyed_path' = 'bed_tangent'",
+                               f"'materials.{name}.surface_transport' = 'bed_load'", bed_load,
+                               bed_normals, "it projects the path on the tangent of the held "
+                                            "bed's normals")
+        if material["static_test"] == "bed_contact":
+            _needs_bed_normals(f"'materials.{name}.static_test' = 'bed_contact'",
+                               f"'materials.{name}.freeze_unyielded' = true",
+                               material["freeze_unyielded"], bed_normals,
+                               "it reads the held bed's normals")
         if material["density_relaxation_time"] > 0 and material["density_rule"] != "summation":
             raise SceneError(f"'materials.{name}.density_relaxation_time' > 0 needs "
                              f"'materials.{name}.density_rule' = 'summation' (it relaxes the "

@@ -264,22 +264,26 @@ class GranularPhase:
         self.frozen_count = rheology.freeze_unyielded(
             n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
             held_by_flow, s.ax, s.az, self.static_limit,
-            *(model.bed_normals if self.static_contact else (self.no_normal, self.no_normal)),
-            s.frozen)
+            *self._normals_if(self.static_contact, model), s.frozen)
         if self.bed_load:
             coefficient, critical_shields = self.bed_load_law
             self.conveyed_count = bed_load.convey_released_surface(
                 n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale,
-                *(model.bed_normals if self.tangent_path else (self.no_normal, self.no_normal)),
-                s.frozen, self.convey_u, self.convey_w)
+                *self._normals_if(self.tangent_path, model), s.frozen, self.convey_u,
+                self.convey_w)
             if self.conveyed_spreading > 0.0:
                 bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
                                              model.neighbours, model.moving_count, model.h,
                                              model.period_x, model.dx,
                                              self.conveyed_spreading, *model.bed_normals,
                                              self.convey_u, self.convey_w)
+
+    def _normals_if(self, wanted: bool, model):
+        """The held bed's normals (normal_x, normal_z) where an option reads them, else a zero
+        normal, with which the compiled tests fall back to their form without one."""
+        return model.bed_normals if wanted else (self.no_normal, self.no_normal)
 
     def log_fields(self, model, s) -> dict:
         sediment = (s.live("phase") == PHASE_SEDIMENT) & (s.live("kind") == KIND_FLUID)
