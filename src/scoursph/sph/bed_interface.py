@@ -38,6 +38,22 @@ from .kernel import wendland_c2
 from .neighbours import pair_offset
 
 
+@njit(cache=True)
+def water_within_support(i, x, z, phase, frozen, water_phase, neighbours, moving_count, h,
+                         period_x):
+    """True if a water particle that is not held lies within the kernel's support 2h of
+    particle i (tested first, and alone: below the bed's surface row most held particles have
+    none, and their normal is not summed)."""
+    for m in range(moving_count[i]):
+        j = neighbours[i, m]
+        if phase[j] != water_phase or frozen[j] != 0:
+            continue
+        dx, dz = pair_offset(x, z, i, j, period_x)
+        if wendland_c2((dx * dx + dz * dz) ** 0.5, h) > 0.0:
+            return True
+    return False
+
+
 @njit(parallel=True, cache=True)
 def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_count, count, h,
                 period_x, normal_x, normal_z):
@@ -50,21 +66,20 @@ def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_cou
         normal_z[i] = 0.0
     for a in prange(ids.size):
         i = ids[a]
-        if frozen[i] == 0:
+        if frozen[i] == 0 or not water_within_support(i, x, z, phase, frozen, water_phase,
+                                                      neighbours, moving_count, h, period_x):
             continue
-        wet = False
         sum_x = 0.0
         sum_z = 0.0
         for m in range(count[i]):
             j = neighbours[i, m]
+            if m < moving_count[i] and frozen[j] == 0:       # not held
+                continue
             dx, dz = pair_offset(x, z, i, j, period_x)        # x_s - x_k
             weight = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
-            if m < moving_count[i] and frozen[j] == 0:       # not held: water within 2h?
-                wet = wet or (phase[j] == water_phase and weight > 0.0)
-                continue
             sum_x += dx * weight
             sum_z += dz * weight
         norm = (sum_x * sum_x + sum_z * sum_z) ** 0.5
-        if wet and norm > 0.0:
+        if norm > 0.0:
             normal_x[i] = sum_x / norm
             normal_z[i] = sum_z / norm
