@@ -13,6 +13,7 @@ from scoursph.sph.granular import GranularPhase
 from scoursph.sph.model import Model, build_components, state_from_columns
 from scoursph.sph.pore_pressure import LocalSurfacePorePressure
 from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
+from scoursph.sph.summation_density import lattice_number_density
 
 C1, C2, C3 = 0.3, 0.6, 0.99          # paper Sect. 2 (Ulrich et al. 2013)
 EDDY, ETA_S, ETA_MC = 1.0e-4, 3.0e-3, 8.0e-3
@@ -91,12 +92,17 @@ def test_concentration_is_one_in_the_bed_zero_in_the_water_and_symmetric_at_the_
     x, z, phase, rho_ref, nb, cnt = interface_lattice(dx=dx, h=h)
     n = len(x)
     conc = np.zeros(n)
+    kernel_sum = np.zeros(n)
     zero = np.zeros(n)
     geometry = [np.zeros(n) for _ in range(8)]     # M and grad v, not tested here
     geometry_sweep(np.arange(n, dtype=np.uint32), x, z, np.full(n, dx * dx), zero, zero, zero,
                    zero, np.ones(n), nb, cnt, cnt, h, 0.0, NO_CORRECTION, *geometry,
-                   (phase, 1, conc))              # no walls: every neighbour is moving
+                   (phase, 1, conc, kernel_sum))  # no walls: every neighbour is moving
     interior = (x > 4 * dx) & (x < 20 * dx)
+    # the number density summed beside Eq. 3: the square lattice's sum, self included, away
+    # from the lattice's edges (round-off, 1e-12 of it)
+    full = interior & (z > 3 * dx) & (z < z.max() - 3 * dx)
+    np.testing.assert_allclose(kernel_sum[full], lattice_number_density(dx, h), rtol=1e-12)
     interface = 0.12
     # exact (1e-14) two kernel supports (3 dx at h = 1.5 dx) away from the interface
     assert np.all(np.abs(conc[interior & (z < interface - 3 * dx)] - 1.0) < 1e-14)

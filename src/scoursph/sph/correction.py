@@ -8,7 +8,7 @@ support, e.g. a splash droplet) the correction falls back to the raw gradient (M
 """
 from numba import njit, prange
 
-from .kernel import wendland_c2_dw_over_r
+from .kernel import wendland_c2, wendland_c2_dw_over_r
 from .neighbours import pair_offset
 from .rheology import concentration_weights
 
@@ -57,15 +57,18 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
     det A_i <= min_determinant, M_i = I (pass ``NO_CORRECTION`` to switch it off).
     Writes M (dimensionless) and grad v [1/s].
 
-    concentration: None, or (phase, granular phase, conc) of
+    concentration: None, or (phase, granular phase, conc, kernel_sum) of
     ``granular.GranularPhase.geometry_terms``: the sums of Eq. 3 over the moving neighbours
     (``rheology.concentration_weights``) ride in this loop, which already has r for the kernel
     (in their own sweep they cost 14 % of a T21 step at 2.5k particles). conc [-] is written
-    for every particle of ``ids``, 0 on walls. Numba compiles one version per argument type;
-    the version for None has no concentration terms.
+    for every particle of ``ids``, 0 on walls; kernel_sum [1/m^2] is the number density
+    sigma_i = sum_j W_ij over the whole row, self included (``summation_density``; in its
+    own sweep it cost 11 % of a T21 step at 12.5 mm). Numba compiles one version per argument
+    type; the version for None has no concentration terms.
     """
     if concentration is not None:
-        phase, granular_phase, conc = concentration
+        phase, granular_phase, conc, kernel_sum = concentration
+        self_weight = wendland_c2(0.0, h)
     for t in prange(ids.size):
         i = ids[t]
         moving = fluid_flag[i] != 0.0
@@ -82,6 +85,7 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
         if concentration is not None:
             granular = 0.0
             material = 0.0
+            number = self_weight
         for k in range(count[i]):
             j = neighbours[i, k]
             dx, dz = pair_offset(x, z, i, j, period_x)
@@ -103,10 +107,12 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
             gw_x += dw * gx
             gw_z += dw * gz
             if concentration is not None:     # walls are not material: weight 0
+                kernel = wendland_c2(r, h)
                 weight, granular_weight = concentration_weights(
-                    0.0 if wall_j else volume[j], r, h, phase[j], granular_phase)
+                    0.0 if wall_j else volume[j], kernel, phase[j], granular_phase)
                 material += weight
                 granular += granular_weight
+                number += kernel
         det = a11 * a22 - a12 * a21
         if det > min_determinant:
             # M = (A^T)^-1 = (A^-1)^T
@@ -130,3 +136,4 @@ def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbou
         dwdz[i] = b21 * gw_x + b22 * gw_z
         if concentration is not None:
             conc[i] = granular / material if moving and material > 0.0 else 0.0
+            kernel_sum[i] = number

@@ -6,8 +6,8 @@ model's evaluation (``rheology`` holds the compiled sweeps and the equations):
     after_neighbours, end_of_step: with density_rule summation, the sediment's density
                     from its number density (``summation_density``), not recomputed
                     before the particles have moved (``advance``); with
-                    density_relaxation_time T > 0, after_neighbours sums the number density
-                    and after_forces relaxes the integrated density towards it
+                    density_relaxation_time T > 0, the geometry sweep sums the number
+                    density and after_forces relaxes the integrated density towards it
     save_step_start: pore pressure under the local free surface (``pore_pressure``), or the
                     skeleton pressure from the depth below the bed surface (``bed_depth``)
     geometry_terms: the arrays of the concentration c_i (Eq. 3), summed in the geometry sweep
@@ -27,7 +27,8 @@ from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, ParticleState
-from .summation_density import lattice_number_density, summation_density
+from .summation_density import (lattice_number_density, relax_towards_number_density,
+                                summation_density)
 from .turbulence import model_constants
 
 
@@ -122,13 +123,11 @@ class GranularPhase:
         # (density_relaxation_time T > 0: relaxed towards it, D rho/Dt += (rho_sigma - rho) / T)
         self.relaxation_time = float(prm["density_relaxation_time"])
         self.number_density = np.zeros(0)      # rho_sigma [kg/m^3] with T > 0
-        self.relaxed_ids = np.zeros(0, dtype=np.uint32)
+        self.kernel_sum = np.zeros(0)          # sigma = sum_j W_ij [1/m^2], geometry sweep
         if prm["density_rule"] == "summation":
             self.lattice_density = lattice_number_density(scene.dx, scene.h)
             self.dx = scene.dx
-            if self.relaxation_time > 0.0:
-                self.after_neighbours = self._number_density_target
-            else:
+            if self.relaxation_time == 0.0:
                 self.after_neighbours = self._density_after_neighbours
                 # and at the step's end, so that the state's density (the integrator's start,
                 # the health check, the snapshots) is that of the particles' final positions
@@ -158,29 +157,31 @@ class GranularPhase:
         self.density_is_current = True
         self._summed_density(model, s, s.rho)
 
-    def _summed_density(self, model, s, out) -> np.ndarray:
-        """The number density rho_sigma of the moving sediment particles into ``out``;
-        returns their ids."""
+    def _summed_density(self, model, s, out) -> None:
+        """The number density rho_sigma of the moving sediment particles into ``out``."""
+        summation_density(self._moving_sediment(model, s), s.x, s.z, s.mass, s.rho_ref,
+                          model.neighbours, model.count, model.h, model.period_x,
+                          self.lattice_density, self.dx, out)
+
+    @staticmethod
+    def _moving_sediment(model, s) -> np.ndarray:
+        """The sediment particles among the targets of the force sweep (uint32)."""
         ids = model.moving_ids
-        ids = ids[(s.phase[ids] == PHASE_SEDIMENT) & (s.kind[ids] == KIND_FLUID)]
-        summation_density(ids, s.x, s.z, s.mass, s.rho_ref, model.neighbours, model.count, model.h,
-                          model.period_x, self.lattice_density, self.dx, out)
-        return ids
+        return ids[(s.phase[ids] == PHASE_SEDIMENT) & (s.kind[ids] == KIND_FLUID)]
 
-    def _number_density_target(self, model, s) -> None:
-        """rho_sigma of this evaluation, the target of the relaxation (``relax_density``)."""
-        if self.number_density.size < s.capacity:
-            self.number_density = np.zeros(s.capacity)
-        self.relaxed_ids = self._summed_density(model, s, self.number_density)
-
-    def relax_density(self, s) -> None:
+    def relax_density(self, model, s) -> None:
         """D rho/Dt += (rho_sigma - rho) / T for the moving sediment particles [kg/m^3/s]:
         the continuity-integrated density follows the number density with the lag T, which
         filters its particle-scale noise (the water's particles passing over the bed surface
         move its number density within dx / |u|, 0.03 s at 12.5 mm and 0.4 m/s) and keeps
-        the slow packing out (``docs/granular.md``)."""
-        ids = self.relaxed_ids
-        s.drho[ids] += (self.number_density[ids] - s.rho[ids]) / self.relaxation_time
+        the slow packing out (``docs/granular.md``). rho_sigma comes from the number density
+        that this evaluation's geometry sweep summed (``geometry_terms``) and is kept in
+        ``number_density``."""
+        if self.number_density.size < s.capacity:
+            self.number_density = np.zeros(s.capacity)
+        relax_towards_number_density(self._moving_sediment(model, s), s.mass, s.rho_ref,
+                                     self.kernel_sum, self.lattice_density, self.dx,
+                                     self.relaxation_time, s.rho, self.number_density, s.drho)
 
     def _ensure_capacity(self, capacity: int) -> None:
         if self.mc_capped.size < capacity:
@@ -229,8 +230,11 @@ class GranularPhase:
 
     def geometry_terms(self, model, s):
         """The ``concentration`` argument of ``correction.geometry_sweep``, which writes the
-        concentration c of Eq. 3 into s.conc."""
-        return s.phase, PHASE_SEDIMENT, s.conc
+        concentration c of Eq. 3 into s.conc and the number density into ``kernel_sum``
+        (read by ``relax_density``)."""
+        if self.kernel_sum.size < s.capacity:
+            self.kernel_sum = np.zeros(s.capacity)
+        return s.phase, PHASE_SEDIMENT, s.conc, self.kernel_sum
 
     def viscosity(self, model, s) -> None:
         # the work arrays first: an evaluation may come before any step (e.g. the first
@@ -246,7 +250,7 @@ class GranularPhase:
     def after_forces(self, model, s) -> None:
         n = s.n
         if self.relaxation_time > 0.0:
-            self.relax_density(s)
+            self.relax_density(model, s)
         if not self.freeze:
             return
         held_by_flow = self.mc_capped

@@ -92,11 +92,11 @@ def blended_viscosity(c, eddy, eta_s, eta_mc, c1, c2, c3):
 
 
 @njit(inline="always", cache=True)
-def concentration_weights(volume_j, r, h, phase_j, granular_phase):
+def concentration_weights(volume_j, kernel, phase_j, granular_phase):
     """One neighbour's terms of Eq. 3: (V_j W_ij, V_j W_ij if j is granular else 0) [m^2 /
-    m^2 = -], summed over the moving neighbours of i (walls are not material) by
-    ``correction.geometry_sweep``, which divides the second sum by the first."""
-    weight = volume_j * wendland_c2(r, h)
+    m^2 = -], kernel = W_ij [1/m^2], summed over the moving neighbours of i (walls are not
+    material) by ``correction.geometry_sweep``, which divides the second sum by the first."""
+    weight = volume_j * kernel
     return weight, weight if phase_j == granular_phase else 0.0
 
 

@@ -59,4 +59,24 @@ def summation_density(ids, x, z, mass, rho_ref, neighbours, count, h, period_x, 
         for k in range(count[i]):
             ddx, ddz = pair_offset(x, z, i, neighbours[i, k], period_x)
             sigma += wendland_c2((ddx * ddx + ddz * ddz) ** 0.5, h)
-        rho[i] = max(mass[i] * sigma * scale, rho_ref[i])
+        rho[i] = density_of_number_density(mass[i], sigma, scale, rho_ref[i])
+
+
+@njit(inline="always", cache=True)
+def density_of_number_density(mass_i, sigma_i, scale, rho_ref_i):
+    """rho_i = max(m_i sigma_i scale, rho_ref_i) [kg/m^3], scale = 1 / (sigma_0 dx^2)."""
+    return max(mass_i * sigma_i * scale, rho_ref_i)
+
+
+@njit(parallel=True, cache=True)
+def relax_towards_number_density(ids, mass, rho_ref, kernel_sum, lattice_density, dx,
+                                 relaxation_time, rho, target, drho):
+    """D rho_i/Dt += (rho_sigma,i - rho_i) / T [kg/m^3/s] for the particles ``ids``, with
+    rho_sigma,i (written to target[i]) the density of the number density kernel_sum[i]
+    [1/m^2] (summed in ``correction.geometry_sweep``, whose loop visits the same row) and
+    T = relaxation_time [s] (``density_relaxation_time``, module docstring)."""
+    scale = 1.0 / (lattice_density * dx * dx)
+    for t in prange(ids.size):
+        i = ids[t]
+        target[i] = density_of_number_density(mass[i], kernel_sum[i], scale, rho_ref[i])
+        drho[i] += (target[i] - rho[i]) / relaxation_time
