@@ -86,18 +86,18 @@ def nearest_boundary(i, x, z, neighbours, start, stop, phase, skip_phase, period
     skip_phase (-1 leaves out none): its index (-1 if none lies within 2h), the distance y
     [m] to the boundary's surface (its centre distance less dx / 2, at least dx / 2) and
     kappa / ln(30 y / k_s) [-] (the log floored at SMALLEST_LOG)."""
-    nearest = 1.0e300
+    nearest2 = 1.0e300        # the squared distance: one square root per particle, not per pair
     nearest_j = -1
     for m in range(start, stop):
         j = neighbours[i, m]
         if phase[j] == skip_phase:
             continue
         dx, dz = pair_offset(x, z, i, j, period_x)
-        r = math.sqrt(dx * dx + dz * dz)
-        if r < nearest:
-            nearest = r
+        r2 = dx * dx + dz * dz
+        if r2 < nearest2:
+            nearest2 = r2
             nearest_j = j
-    y = surface_distance(nearest, h, dx_lattice)
+    y = surface_distance(math.sqrt(nearest2), h, dx_lattice)
     if y > 1.0e299:
         return -1, 0.0, 0.0
     return nearest_j, y, KARMAN / max(math.log(30.0 * y / roughness), SMALLEST_LOG)
