@@ -102,6 +102,21 @@ VARIANTS = {
                                          "materials.sand.conveyed_spreading=16",
                                          "materials.sand.static_test=bed_contact",
                                          "materials.sand.conveyed_path=bed_tangent"],
+    # the set of t21_scour.yaml with the conveyed particles showing their neighbours the
+    # conveying velocity (materials.sand.conveyed_velocity = conveying, sph/bed_load.py)
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_conveying": BED_LOG_LAW
+    + CONTACT + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
+                                                   "materials.sand.conveyed_spreading=16",
+                                                   "materials.sand.static_test=bed_contact",
+                                                   "materials.sand.conveyed_velocity=conveying"],
+    # the set of t21_scour.yaml with the conveyed row's flux relaxed over the saturation
+    # length L = 2.2 (rho_s / rho_w) d50 = 10.5 mm (Claudin & Andreotti 2006;
+    # materials.sand.saturation_length, sph/bed_load.py)
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_saturation": BED_LOG_LAW
+    + CONTACT + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
+                                                   "materials.sand.conveyed_spreading=16",
+                                                   "materials.sand.static_test=bed_contact",
+                                                   "materials.sand.saturation_length=0.0105"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

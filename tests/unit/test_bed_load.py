@@ -67,7 +67,7 @@ def test_released_surface_particles_are_conveyed_while_their_path_is_inside_the_
     no_normal = np.zeros(7)
     conveyed = bed_load.convey_released_surface(
         7, wet, stress, critical, ax, az, limit, flow_u, flow_w, to_shields, coefficient,
-        theta_c, scale, no_normal, no_normal, frozen, convey_u, convey_w)
+        theta_c, scale, no_normal, no_normal, frozen, convey_u, convey_w, None)
     assert list(frozen) == [1, 0, 2, 0, 2, 2, 0] and conveyed == 3
     speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
     for i in (2, 5):
@@ -97,7 +97,7 @@ def test_conveyed_path_on_the_bed_tangent():
     coefficient, theta_c = bed_load.LAWS["wong_parker"]
     conveyed = bed_load.convey_released_surface(
         3, wet, stress, critical, np.zeros(3), np.zeros(3), 3.0, flow_u, flow_w, to_shields,
-        coefficient, theta_c, scale, normal_x, normal_z, frozen, convey_u, convey_w)
+        coefficient, theta_c, scale, normal_x, normal_z, frozen, convey_u, convey_w, None)
     speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
     assert conveyed == 2 and list(frozen) == [2, 2, 0]
     assert convey_u[0] == pytest.approx(speed, rel=1e-12) and convey_w[0] == 0.0
@@ -106,15 +106,85 @@ def test_conveyed_path_on_the_bed_tangent():
     assert convey_u[2] == 0.0 and convey_w[2] == 0.0
 
 
+def relaxed_numbers(theta, flow_u, length, period_x=0.0, bin_width=0.01):
+    """relaxed_bed_load_number for one wet-surface particle per column of bin_width, at the
+    Shields numbers ``theta`` and the mean flows ``flow_u``, columns from x = 0."""
+    columns = len(theta)
+    x = (np.arange(columns) + 0.5) * bin_width
+    to_shields = 1.0 / (1650.0 * G * D50)
+    stress = np.asarray(theta, dtype=float) / to_shields
+    coefficient, theta_c = bed_load.LAWS["wong_parker"]
+    out = np.full(columns, -1.0)
+    bed_load.relaxed_bed_load_number(
+        columns, x, np.ones(columns, dtype=np.int8), stress, np.asarray(flow_u, dtype=float),
+        to_shields, coefficient, theta_c, 0.0, bin_width, length, period_x,
+        *(np.zeros(columns) for _ in range(5)), out)
+    return out, np.array([bed_load.bed_load_number(t, coefficient, theta_c) for t in theta])
+
+
+def test_the_saturation_length_relaxes_the_flux_along_the_flow():
+    # a uniform stress over a bed entered by clear water at x = 0: q* = q*_eq (1 - exp(-x/L))
+    # at the columns' downstream ends, x = (b + 1) dx (the exact solution of L dq/dx = q_eq -
+    # q from q = 0); to round-off
+    length, width, columns = 0.0105, 0.01, 12
+    relaxed, equilibrium = relaxed_numbers([0.2] * columns, [0.3] * columns, length)
+    ends = (np.arange(columns) + 1) * width
+    np.testing.assert_allclose(relaxed, equilibrium * (1.0 - np.exp(-ends / length)),
+                               rtol=1e-12)
+    # flow towards -x: the same relaxation from the +x end
+    reverse, _ = relaxed_numbers([0.2] * columns, [-0.3] * columns, length)
+    np.testing.assert_allclose(reverse, relaxed[::-1], rtol=1e-12)
+    # periodic and uniform: no entry, the flux is the law's everywhere (1e-12)
+    periodic, _ = relaxed_numbers([0.2] * columns, [0.3] * columns, length,
+                                  period_x=columns * width)
+    np.testing.assert_allclose(periodic, equilibrium, rtol=1e-12)
+    # a step of the stress in a periodic bed: the periodic solution, against the same
+    # recursion iterated round the period until it no longer changes (1e-12), lags the
+    # step and reaches the law's value downstream of it (within 1e-3 of it 26 L past it)
+    theta = [0.1] * 6 + [0.3] * 30
+    step, law = relaxed_numbers(theta, [0.3] * 36, length, period_x=36 * width)
+    keep, carried = math.exp(-width / length), 0.0
+    for _ in range(50):
+        iterated = []
+        for q_eq in law:
+            carried = q_eq + (carried - q_eq) * keep
+            iterated.append(carried)
+    np.testing.assert_allclose(step, iterated, rtol=1e-12)
+    assert law[0] < step[6] < law[6] and abs(step[-1] / law[-1] - 1.0) < 1e-3
+
+
+def test_the_saturation_length_without_bed_load_is_refused():
+    with pytest.raises(SceneError, match=r"'materials\.sand\.saturation_length' > 0 needs "
+                                         r"'materials\.sand\.surface_transport' = 'bed_load'"):
+        load_scene(SCENES / "sediment_bed_still_water.yaml",
+                   ["materials.sand.saturation_length=0.01"])
+
+
 def test_conveyed_particles_move_at_their_speed_and_wrap_the_period():
     frozen = np.array([2, 1, 0, 2], dtype=np.int8)
     x_old, z_old = np.array([0.10, 0.2, 0.3, 0.599]), np.array([0.0, 0.0, 0.0, 0.01])
     x, z = np.full(4, -1.0), np.full(4, -1.0)
     convey_u, convey_w = np.array([0.01, 0.0, 0.0, 0.02]), np.array([0.002, 0.0, 0.0, 0.0])
-    bed_load.advance_conveyed(4, frozen, x, z, x_old, z_old, convey_u, convey_w, 0.1, 0.0, 0.6)
-    assert x[0] == pytest.approx(0.101) and z[0] == pytest.approx(0.0002)
-    assert x[3] == pytest.approx(0.001) and z[3] == 0.01
-    assert x[1] == -1.0 and x[2] == -1.0      # the others are the integrator's
+    u, w = np.zeros(4), np.zeros(4)
+    for carry in (0, 1):
+        bed_load.advance_conveyed(4, frozen, x, z, x_old, z_old, convey_u, convey_w, 0.1, 0.0,
+                                  0.6, carry, u, w)
+        assert x[0] == pytest.approx(0.101) and z[0] == pytest.approx(0.0002)
+        assert x[3] == pytest.approx(0.001) and z[3] == 0.01
+        assert x[1] == -1.0 and x[2] == -1.0      # the others are the integrator's
+        # conveyed_velocity: zero leaves every velocity at the integrator's zero; conveying
+        # gives the conveyed particles their conveying velocity, and only them
+        expected_u = convey_u * (frozen == 2) * carry
+        expected_w = convey_w * (frozen == 2) * carry
+        assert np.array_equal(u, expected_u) and np.array_equal(w, expected_w)
+
+
+def test_the_conveying_velocity_without_bed_load_is_refused():
+    with pytest.raises(SceneError, match=r"'materials\.sand\.conveyed_velocity' = 'conveying' "
+                                         r"needs 'materials\.sand\.surface_transport' = "
+                                         r"'bed_load'"):
+        load_scene(SCENES / "sediment_bed_still_water.yaml",
+                   ["materials.sand.conveyed_velocity=conveying"])
 
 
 def test_bed_load_without_the_shields_test_is_refused():

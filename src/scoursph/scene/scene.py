@@ -258,6 +258,14 @@ def _check_consistency(config: dict) -> None:
                                f"'materials.{name}.surface_transport' = 'bed_load'", bed_load,
                                bed_normals, "it projects the path on the tangent of the held "
                                             "bed's normals")
+        if material["saturation_length"] > 0 and not bed_load:
+            raise SceneError(f"'materials.{name}.saturation_length' > 0 needs "
+                             f"'materials.{name}.surface_transport' = 'bed_load' (it relaxes "
+                             f"the conveyed row's flux)")
+        if material["conveyed_velocity"] == "conveying" and not bed_load:
+            raise SceneError(f"'materials.{name}.conveyed_velocity' = 'conveying' needs "
+                             f"'materials.{name}.surface_transport' = 'bed_load' (only the "
+                             f"bed-load surface conveys particles)")
         if material["static_test"] == "bed_contact":
             _needs_bed_normals(f"'materials.{name}.static_test' = 'bed_contact'",
                                f"'materials.{name}.freeze_unyielded' = true",

@@ -102,6 +102,20 @@ MATERIAL = {
                                          "or its projection on the held bed's tangent "
                                          "(bed_tangent, sph/bed_load.py; not in the paper; "
                                          "needs numerics.bed_continuity: normal)"},
+        "saturation_length": {"type": "number", "minimum": 0.0, "default": 0.0,
+                              "description": "L [m] over which the conveyed row's bed-load "
+                                             "flux relaxes along the bed towards the law's "
+                                             "value for the local stress (surface_transport: "
+                                             "bed_load; sph/bed_load.py; not in the paper; "
+                                             "0 = off: each particle at its own stress)"},
+        "conveyed_velocity": {"enum": ["zero", "conveying"], "default": "zero",
+                              "description": "the velocity a conveyed particle shows its "
+                                             "neighbours (surface_transport: bed_load): zero, "
+                                             "as every held particle (zero), or the conveying "
+                                             "velocity u_b e at which its position moves "
+                                             "(conveying), so that the continuity and viscous "
+                                             "sums see the row move (sph/bed_load.py; not in "
+                                             "the paper)"},
         "static_test": {"enum": ["magnitude", "bed_contact"], "default": "magnitude",
                         "description": "the static half of the freezing rule: the whole "
                                        "acceleration a that holds a bed particle within "

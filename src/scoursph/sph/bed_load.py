@@ -34,6 +34,28 @@ the direction of the velocity noise, and with |a . e| a 60 deg bank held
 neighbours are held by the flow (``rheology``: the water's stress is the surface layer's),
 with the full static test.
 
+**The conveyed particle's velocity** (``materials.<sand>.conveyed_velocity``, not in the
+paper). With ``zero`` (the default) a conveyed particle shows its neighbours the velocity of a
+held one, zero, while its position moves at u_b: the continuity sums of the water and sand
+around it, sum_j m_j (v_i - v_j) . grad W_ij, miss the row's motion, which moves their number
+density by about u_b / h per unit time where the row's spacing varies (u_b scales as 1 / dx,
+so that error as 1 / dx^2). With ``conveying`` it shows u_b e, the velocity at which its
+position moves, and the pair sums (continuity, viscosity, XSPH, the velocity gradient) see the
+row move.
+
+**The saturation length** (``materials.<sand>.saturation_length`` = L [m], 0 = off; not in
+the paper). With L = 0 each conveyed particle moves at the law's speed for the stress it
+reads itself. A bed-load flux does not follow the local stress at once: it relaxes towards
+its equilibrium value over a saturation length, L dq/ds = q_eq - q along the flow, of a few
+grain diameters (Charru 2006, Phys. Fluids 18:121508; Claudin & Andreotti 2006, Earth Planet.
+Sci. Lett. 252:30: L = 2.2 (rho_s / rho_w) d50 over dunes in air, water and on Mars). With
+L > 0 the wet surface's q*_eq is taken per column of width dx and relaxed along the flow
+(``relaxed_bed_load_number``); every conveyed particle of a column moves at that column's
+relaxed q* (times the spreading factor below). The relaxation damps disturbances of the flux
+shorter than about 2 pi L, and its length is the grains', not the particle spacing's. Columns
+in x assume a bed surface that is a function of x (a channel, T21's scour hole), not an
+overhang.
+
 **The conveyed path** (``materials.<sand>.conveyed_path``, not in the paper): along the water's
 direction e itself (``flow``), or along its projection on the bed's tangent (``bed_tangent``,
 e - (e . n) n normalised, n the outward bed normal of ``bed_interface.bed_normals``; needs
@@ -88,7 +110,7 @@ def bed_load_number(theta, coefficient, critical_shields):
 def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az,
                             static_limit, flow_u, flow_w, stress_to_shields, coefficient,
                             critical_shields, speed_scale, normal_x, normal_z, frozen,
-                            convey_u, convey_w):
+                            convey_u, convey_w, relaxed_number):
     """The surface-layer bed particles under water (wet_surface = 1, from
     ``rheology.held_by_water_stress``, which also gives the water's stress flow_stress [Pa]
     on them and the kernel mean (flow_u, flow_w) [m/s] of its velocity) that the Shields test
@@ -101,7 +123,9 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
     stress_to_shields = 1 / ((rho_s - rho_w) |g| d50) [1/Pa], speed_scale = sqrt((s - 1) |g|
     d50^3) / ((1 - n) dx) [m/s]. The particles the Shields test holds keep the freezing
     rule's state (the full static test). convey_u, convey_w are zero for every particle not
-    conveyed. Returns the number conveyed."""
+    conveyed. relaxed_number: None (q* of each particle's own stress), or q* [-] per particle
+    relaxed along the bed over the saturation length (``relaxed_bed_load_number``).
+    Returns the number conveyed."""
     conveyed = 0
     for i in prange(n):
         convey_u[i] = 0.0
@@ -120,11 +144,89 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
             continue        # free: the freezing rule left it at 0 (released)
         frozen[i] = CONVEYED
         conveyed += 1
-        speed = speed_scale * bed_load_number(flow_stress[i] * stress_to_shields, coefficient,
-                                              critical_shields)
+        if relaxed_number is None:
+            number = bed_load_number(flow_stress[i] * stress_to_shields, coefficient,
+                                     critical_shields)
+        else:
+            number = relaxed_number[i]
+        speed = speed_scale * number
         convey_u[i] = speed * along_u
         convey_w[i] = speed * along_w
     return conveyed
+
+
+@njit(cache=True)
+def relax_along(equilibrium, count, keep, periodic, direction, out):
+    """out[b] = q* at the downstream end of column b for a flow along +x (direction 1) or -x
+    (-1): q* <- q*_eq + (q* - q*_eq) keep over each column with count > 0, q* = 0 over one
+    without (no bed: clear water). Periodic: the columns wrap, and the pass starts from its
+    own periodic value q*_0 = S / (1 - P), S the value one round gives from 0 and P the
+    product of the keeps since the last column without bed (0 if there is one), so that the
+    result is the exact periodic solution."""
+    bins = equilibrium.size
+    start = 0.0
+    if periodic:
+        carried = 0.0
+        product = 1.0
+        for t in range(bins):
+            b = t if direction > 0 else bins - 1 - t
+            if count[b] > 0.0:
+                carried = equilibrium[b] + (carried - equilibrium[b]) * keep
+                product *= keep
+            else:
+                carried = 0.0
+                product = 0.0
+        start = carried / (1.0 - product)
+    carried = start
+    for t in range(bins):
+        b = t if direction > 0 else bins - 1 - t
+        carried = (equilibrium[b] + (carried - equilibrium[b]) * keep if count[b] > 0.0
+                   else 0.0)
+        out[b] = carried
+
+
+@njit(cache=True)
+def relaxed_bed_load_number(n, x, wet_surface, flow_stress, flow_u, stress_to_shields,
+                            coefficient, critical_shields, x0, bin_width, length, period_x,
+                            bin_number, bin_count, bin_flow, downstream, upstream, out):
+    """q* [-] of the bed's surface relaxed over the saturation length L = ``length`` [m]
+    (``materials.<sand>.saturation_length``, module docstring): out[i] for every particle i
+    of the wet surface (wet_surface = 1), 0 for the others.
+
+    The wet surface is binned into columns of ``bin_width`` [m] from x0 (the number of bins
+    is bin_number.size); each column's equilibrium q*_eq is the mean of its particles' law
+    values at their own stress, and its flow direction the sign of their mean flow_u. Along
+    the flow, q* relaxes towards q*_eq over L, L dq*/ds = q*_eq - q*, solved exactly column
+    by column (q* <- q*_eq + (q* - q*_eq) exp(-bin_width / L)), from q* = 0 where the flow
+    enters the bed (a column without wet surface upstream: clear water, as over a rigid
+    sill); a column whose mean flow runs towards -x takes the relaxation from the +x side.
+    With period_x > 0 the columns wrap (``relax_along``). bin_count, bin_flow, downstream,
+    upstream: work arrays of bin_number's size."""
+    bins = bin_number.size
+    for b in range(bins):
+        bin_number[b] = 0.0
+        bin_count[b] = 0.0
+        bin_flow[b] = 0.0
+    for i in range(n):
+        out[i] = 0.0
+        if wet_surface[i] == 0:
+            continue
+        b = min(max(int((x[i] - x0) / bin_width), 0), bins - 1)
+        bin_number[b] += bed_load_number(flow_stress[i] * stress_to_shields, coefficient,
+                                         critical_shields)
+        bin_count[b] += 1.0
+        bin_flow[b] += flow_u[i]
+    for b in range(bins):
+        if bin_count[b] > 0.0:
+            bin_number[b] /= bin_count[b]
+    keep = math.exp(-bin_width / length)
+    relax_along(bin_number, bin_count, keep, period_x > 0.0, 1, downstream)
+    relax_along(bin_number, bin_count, keep, period_x > 0.0, -1, upstream)
+    for i in range(n):
+        if wet_surface[i] == 0:
+            continue
+        b = min(max(int((x[i] - x0) / bin_width), 0), bins - 1)
+        out[i] = downstream[b] if bin_flow[b] >= 0.0 else upstream[b]
 
 
 @njit(parallel=True, cache=True)
@@ -163,14 +265,19 @@ def spread_conveyed_row(n, frozen, x, z, phase, sediment_phase, neighbours, movi
 
 @njit(parallel=True, cache=True)
 def advance_conveyed(n, frozen, x, z, x_old, z_old, convey_u, convey_w, fraction_dt, x_min,
-                     period_x):
+                     period_x, carry_velocity, u, w):
     """x = x^n + fraction_dt u_b for the conveyed particles (the integrator has held them, as
-    every frozen particle, at velocity zero). [m]"""
+    every frozen particle, at velocity zero) [m]; with carry_velocity = 1
+    (``conveyed_velocity: conveying``) their velocity (u, w) is set to u_b [m/s], which the
+    next evaluation's pair sums read, else it stays zero."""
     for i in prange(n):
         if frozen[i] != CONVEYED:
             continue
         x[i] = wrap_into_period(x_old[i] + fraction_dt * convey_u[i], x_min, period_x)
         z[i] = z_old[i] + fraction_dt * convey_w[i]
+        if carry_velocity:
+            u[i] = convey_u[i]
+            w[i] = convey_w[i]
 
 
 def speed_scale(grain_density: float, water_density: float, bed_density: float, gravity,

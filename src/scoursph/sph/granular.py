@@ -90,6 +90,14 @@ class GranularPhase:
         self.conveyed_spreading = float(prm["conveyed_spreading"])
         # static_test: bed_contact reads the held bed's normals; magnitude a zero normal
         self.static_contact = prm["static_test"] == "bed_contact"
+        # saturation_length L > 0: the conveyed row's q* relaxed along the bed over L, in
+        # columns of width dx over the domain (work arrays: the column values and 4 passes)
+        self.saturation_length = float(prm["saturation_length"])
+        columns = int(math.ceil((scene.domain["x_max"] - scene.domain["x_min"]) / scene.dx))
+        self.saturation_bins = tuple(np.zeros(max(columns, 1)) for _ in range(5))
+        self.relaxed_number = np.zeros(0)
+        # conveyed_velocity: conveying shows the neighbours a conveyed particle's u_b
+        self.carry_conveying_velocity = int(prm["conveyed_velocity"] == "conveying")
         # conveyed_path: bed_tangent projects the conveyed row's path on the held bed's tangent
         self.tangent_path = prm["conveyed_path"] == "bed_tangent"
         self.no_normal = np.zeros(0)
@@ -148,7 +156,7 @@ class GranularPhase:
         if self.bed_load:
             bed_load.advance_conveyed(s.n, s.frozen, s.x, s.z, s.x_old, s.z_old, self.convey_u,
                                       self.convey_w, fraction_dt, model.grid.x_min,
-                                      model.period_x)
+                                      model.period_x, self.carry_conveying_velocity, s.u, s.w)
         self.density_is_current = False
 
     def _density_from_number_density(self, model, s) -> None:
@@ -276,13 +284,27 @@ class GranularPhase:
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale,
                 *self._normals_if(self.tangent_path, model), s.frozen, self.convey_u,
-                self.convey_w)
+                self.convey_w, self._relaxed_number(model, s))
             if self.conveyed_spreading > 0.0:
                 bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
                                              model.neighbours, model.moving_count, model.h,
                                              model.period_x, model.dx,
                                              self.conveyed_spreading, *model.bed_normals,
                                              self.convey_u, self.convey_w)
+
+    def _relaxed_number(self, model, s):
+        """q* of the wet surface relaxed over the saturation length (``bed_load``), or None
+        (each particle's own stress) without one."""
+        if self.saturation_length == 0.0:
+            return None
+        if self.relaxed_number.size < s.capacity:
+            self.relaxed_number = np.zeros(s.capacity)
+        coefficient, critical_shields = self.bed_load_law
+        bed_load.relaxed_bed_load_number(
+            s.n, s.x, self.wet_surface, self.flow_stress, self.flow_u, self.stress_to_shields,
+            coefficient, critical_shields, model.grid.x_min, model.dx, self.saturation_length,
+            model.period_x, *self.saturation_bins, self.relaxed_number)
+        return self.relaxed_number
 
     def _normals_if(self, wanted: bool, model):
         """The held bed's normals (normal_x, normal_z) where an option reads them, else a zero
