@@ -41,7 +41,9 @@ around it, sum_j m_j (v_i - v_j) . grad W_ij, miss the row's motion, which moves
 density by about u_b / h per unit time where the row's spacing varies (u_b scales as 1 / dx,
 so that error as 1 / dx^2). With ``conveying`` it shows u_b e, the velocity at which its
 position moves, and the pair sums (continuity, viscosity, XSPH, the velocity gradient) see the
-row move.
+row move. Measured (docs/granular.md, "The 5 mm channel with T21's bed set"): the bed-load
+channel is unchanged at 12.5 mm, and at 5 mm the moving row drags the held rows below it
+through their granular viscosity and the bed breaks up at once; no scene takes it.
 
 **The saturation length** (``materials.<sand>.saturation_length`` = L [m], 0 = off; not in
 the paper). With L = 0 each conveyed particle moves at the law's speed for the stress it
@@ -54,7 +56,8 @@ L > 0 the wet surface's q*_eq is taken per column of width dx and relaxed along 
 relaxed q* (times the spreading factor below). The relaxation damps disturbances of the flux
 shorter than about 2 pi L, and its length is the grains', not the particle spacing's. Columns
 in x assume a bed surface that is a function of x (a channel, T21's scour hole), not an
-overhang.
+overhang. Measured (same section): with L = 10.5 mm the 12.5 mm channel is unchanged and the
+5 mm one still breaks up at theta = 0.4, 0.8 s later; no scene takes it.
 
 **The conveyed path** (``materials.<sand>.conveyed_path``, not in the paper): along the water's
 direction e itself (``flow``), or along its projection on the bed's tangent (``bed_tangent``,
