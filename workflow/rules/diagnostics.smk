@@ -103,7 +103,9 @@ rule fit_regime_boundary:
         boundary="results/diagnostics/regime_sweep/boundary.json",
     params:
         io=step_io,
-        cfg=params_json(settle_time_s=config["regime_sweep"]["settle_time_s"], points=SWEEP_POINTS,
+        # a list in the inputs' order: the JSON's sorted keys would reorder a mapping
+        cfg=params_json(settle_time_s=config["regime_sweep"]["settle_time_s"],
+                        points=[[name, *imposed] for name, imposed in SWEEP_POINTS.items()],
                         axes=config["regime_sweep"].get("axes", "imposed")),
     log:
         "logs/fit_regime_boundary.log",

@@ -3,7 +3,9 @@
     python -m scoursph.steps.fit_regime_boundary --in jumps="A/jumps.csv B/jumps.csv ..."
            --out points=regime.csv --out boundary=boundary.json --params JSON
 
-params: settle_time_s [s]; points {name: [Fr1, h2/h1]} as imposed (in the order of the inputs);
+params: settle_time_s [s]; points [[name, Fr1, h2/h1], ...] as imposed, one row per input in
+the inputs' order (a list: the JSON of the params has sorted keys, which would reorder a
+mapping of the names and pair each file with another point's name);
 axes: "imposed" (default) or "measured", the coordinates the boundary is fitted in. Each point
 is the median of its settled snapshots with the majority label (scoursph.post.regime); the
 boundary is h2/h1 = a + b ln(Fr1), or null when the sweep found fewer than two points of a
@@ -25,12 +27,13 @@ def run(inputs, outputs, params):
         raise ValueError(f"axes must be one of {sorted(REGIME_AXES)}, got {axes!r}")
     froude_column, ratio_column = REGIME_AXES[axes]
     paths = common.split_paths(inputs["jumps"])
-    names = list(params["points"])
+    if len(paths) != len(params["points"]):
+        raise ValueError(f"{len(paths)} jump records for {len(params['points'])} points: "
+                         f"'points' needs one [name, Fr1, h2/h1] row per input, in order")
     rows = []
-    for name, path in zip(names, paths):
+    for (name, froude, ratio), path in zip(params["points"], paths):
         history = pd.read_csv(path, comment="#", index_col="time")
-        imposed = params["points"][name]
-        rows.append({"point": name, "Fr1_imposed": imposed[0], "depth_ratio_imposed": imposed[1],
+        rows.append({"point": name, "Fr1_imposed": froude, "depth_ratio_imposed": ratio,
                      **sweep_point(history, params["settle_time_s"])})
     points = pd.DataFrame(rows).set_index("point")
     decided = points[points["label"] != "undetermined"]

@@ -142,7 +142,7 @@ def test_fit_regime_boundary_step_on_a_mirror_symmetric_sweep(tmp_path):
     logistic fit is unique and invariant under the mirror with the labels swapped)."""
     a, b = 3.0, 1.5
     normal = np.array([-b, 1.0]) / np.hypot(b, 1.0)
-    paths, points = [], {}
+    paths, points = [], []
     for k, log_froude in enumerate(np.log([1.0, 1.5, 2.0, 3.0])):
         on_line = np.array([log_froude, a + b * log_froude])
         for side, label in ((+0.4, "wave jump"), (-0.4, "B-jump")):
@@ -154,10 +154,18 @@ def test_fit_regime_boundary_step_on_a_mirror_symmetric_sweep(tmp_path):
             path = tmp_path / f"{name}.csv"
             common.write_csv(history, path, {"scene": "name: synthetic\n"})
             paths.append(str(path))
-            points[name] = [float(np.exp(x)), float(ratio)]
+            points.append([name, float(np.exp(x)), float(ratio)])
     out = {"points": str(tmp_path / "regime.csv"), "boundary": str(tmp_path / "b.json")}
-    table, boundary = fit_regime_boundary.run({"jumps": " ".join(paths)}, out,
-                                              {**PARAMS, "settle_time_s": 1.5, "points": points})
+    # the params as the pipeline passes them: through JSON with sorted keys, which must keep
+    # each input paired with its own point (names in reverse sorted order here)
+    paths, points = paths[::-1], points[::-1]
+    params = json.loads(json.dumps({**PARAMS, "settle_time_s": 1.5, "points": points},
+                                   sort_keys=True))
+    table, boundary = fit_regime_boundary.run({"jumps": " ".join(paths)}, out, params)
+    # every row carries its own file's values: imposed and measured Fr1 equal (to the CSV's
+    # round-off)
+    np.testing.assert_allclose(table["Fr1"], table["Fr1_imposed"], rtol=1e-9)
+    np.testing.assert_allclose(table["depth_ratio"], table["depth_ratio_imposed"], rtol=1e-9)
     assert boundary["wave_side"] == "above"
     assert boundary["a"] == pytest.approx(a, abs=1e-4)
     assert boundary["b"] == pytest.approx(b, abs=1e-4)
