@@ -55,5 +55,5 @@ def plot_regime(points, boundary, path, params: dict):
     ax.set(xlabel="Fr1 = U1 / sqrt(g h1) [-] (over the crest)",
            ylabel="h2 / h1 [-] (h2 over the downstream bed)",
            title="regions of occurrence of each jump type")
-    ax.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
+    ax.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.21), ncol=2, frameon=False)
     return fig

@@ -7,7 +7,7 @@ from PIL import Image
 
 from scoursph.figures.fig03_snapshots import nearest_indices
 from scoursph.figures.fig05_06_turbulence import in_the_flow
-from scoursph.figures.style import figure, save_figure, scene_names
+from scoursph.figures.style import add_provenance, figure, save_figure, scene_names
 
 
 def test_nearest_indices_pick_each_snapshot_once_in_time_order():
@@ -39,3 +39,17 @@ def test_saved_png_carries_profile_and_provenance(tmp_path):
     assert image.size == (200, 100)
     assert image.text["git_revision"] == "abc" and image.text["Title"] == "demo"
     assert np.asarray(image).std() > 0
+
+
+def test_a_long_footer_note_is_wrapped_to_the_figure_width(tmp_path):
+    # a note of 400 characters on a 4 in wide figure: every line within 20 characters per
+    # inch (80), every word kept, the footer inside the figure
+    params = {"profile": "test", "dpi": 50, "width_in": 4.0, "figure": "demo"}
+    fig, axes = figure(params, height_in=2.0)
+    axes[0, 0].plot([0, 1], [0, 1])
+    note = " ".join(f"word{k:02d}" for k in range(57))
+    lines = add_provenance(fig, "demo", "test", note)
+    footer = fig.texts[-1].get_text().split("\n")
+    assert lines == len(footer) and lines >= 5
+    assert max(len(line) for line in footer) <= 80
+    assert " ".join(footer).split()[-57:] == note.split()
