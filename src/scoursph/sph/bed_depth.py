@@ -20,7 +20,7 @@ a jet), which the SPH pressure carries.
 import numpy as np
 from numba import njit
 
-from .pore_pressure import column_value, sediment_tops, surface_from_tops
+from .pore_pressure import column_count, column_value, sediment_tops, surface_from_tops
 from .state import PHASE_SEDIMENT
 
 
@@ -46,7 +46,7 @@ class BedDepthPressure:
         self.bin_width = dx
         self.half_spacing = 0.5 * dx
         self.submerged_weight = submerged_weight
-        self.tops = np.empty(max(1, int(np.ceil((x_max - x_min) / dx))))
+        self.tops = np.empty(column_count(x_min, x_max, dx))
         self.bed = np.full(self.tops.size, np.nan)
 
     def update(self, s, moving_kind: int, wall_kind: int, out: np.ndarray) -> bool:

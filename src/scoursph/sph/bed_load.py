@@ -94,6 +94,7 @@ from numba import njit, prange
 
 from .forces import pair_kernel
 from .integrator import wrap_into_period
+from .pore_pressure import column_of
 
 CONVEYED = 2            # the value of ``frozen`` that marks a conveyed particle
 
@@ -214,7 +215,7 @@ def relaxed_bed_load_number(n, x, wet_surface, flow_stress, flow_u, stress_to_sh
         out[i] = 0.0
         if wet_surface[i] == 0:
             continue
-        b = min(max(int((x[i] - x0) / bin_width), 0), bins - 1)
+        b = column_of(x[i], x0, bin_width, bins)
         bin_number[b] += bed_load_number(flow_stress[i] * stress_to_shields, coefficient,
                                          critical_shields)
         bin_count[b] += 1.0
@@ -228,7 +229,7 @@ def relaxed_bed_load_number(n, x, wet_surface, flow_stress, flow_u, stress_to_sh
     for i in range(n):
         if wet_surface[i] == 0:
             continue
-        b = min(max(int((x[i] - x0) / bin_width), 0), bins - 1)
+        b = column_of(x[i], x0, bin_width, bins)
         out[i] = downstream[b] if bin_flow[b] >= 0.0 else upstream[b]
 
 

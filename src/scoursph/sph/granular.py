@@ -25,7 +25,7 @@ import numpy as np
 from . import bed_load, rheology
 from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
-                            LocalSurfacePorePressure)
+                            LocalSurfacePorePressure, column_count)
 from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, ParticleState
 from .summation_density import (lattice_number_density, relax_towards_number_density,
                                 summation_density)
@@ -93,8 +93,9 @@ class GranularPhase:
         # saturation_length L > 0: the conveyed row's q* relaxed along the bed over L, in
         # columns of width dx over the domain (work arrays: the column values and 4 passes)
         self.saturation_length = float(prm["saturation_length"])
-        columns = int(math.ceil((scene.domain["x_max"] - scene.domain["x_min"]) / scene.dx))
-        self.saturation_bins = tuple(np.zeros(max(columns, 1)) for _ in range(5))
+        if self.saturation_length > 0.0:
+            columns = column_count(scene.domain["x_min"], scene.domain["x_max"], scene.dx)
+            self.saturation_bins = tuple(np.zeros(columns) for _ in range(5))
         self.relaxed_number = np.zeros(0)
         # conveyed_velocity: conveying shows the neighbours a conveyed particle's u_b
         self.carry_conveying_velocity = int(prm["conveyed_velocity"] == "conveying")

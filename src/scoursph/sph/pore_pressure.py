@@ -26,6 +26,18 @@ from .state import PHASE_SEDIMENT
 NO_SURFACE = -1.0e300
 
 
+def column_count(x_min: float, x_max: float, bin_width: float) -> int:
+    """The number of columns of width bin_width [m] that cover [x_min, x_max] (at least 1)."""
+    return max(1, int(np.ceil((x_max - x_min) / bin_width)))
+
+
+@njit(inline="always", cache=True)
+def column_of(x, x0, bin_width, columns):
+    """The column of position x [m] among ``columns`` of width bin_width from x0, those
+    beyond either end taken into the end column."""
+    return min(max(int((x - x0) / bin_width), 0), columns - 1)
+
+
 @njit(cache=True)
 def column_tops(n, x, z, kind, wall_kind, x0, bin_width, tops):
     """tops[b] = highest z [m] of the non-wall particles with x in bin b (NO_SURFACE if none).
@@ -116,7 +128,7 @@ class LocalSurfacePorePressure:
         self.x0 = x_min
         self.bin_width = dx
         self.half_spacing = 0.5 * dx
-        self.tops = np.empty(max(1, int(np.ceil((x_max - x_min) / self.bin_width))))
+        self.tops = np.empty(column_count(x_min, x_max, self.bin_width))
         self.pore_weight = pore_weight
         self.surface = np.full(self.tops.size, np.nan)
 
