@@ -46,6 +46,10 @@ CONTACT = ["numerics.pair_contact=0.01"]
 MULTIPHASE = ["numerics.pressure_term=colagrossi_landrini", "numerics.continuity=volume"]
 RELAXED = ["materials.sand.density_rule=summation", "materials.sand.density_relaxation_time=1.0"]
 BED_LOAD = ["materials.sand.surface_transport=bed_load"]
+# the bed set of t21_scour.yaml (the variants below build up to it one choice at a time)
+T21_SET = BED_LOG_LAW + CONTACT + MULTIPHASE + RELAXED + BED_LOAD + [
+    "numerics.bed_continuity=normal", "materials.sand.conveyed_spreading=16",
+    "materials.sand.static_test=bed_contact"]
 VARIANTS = {
     "paper": PAPER,
     "no_freezing": PAPER + ["materials.sand.freeze_unyielded=false"],
@@ -91,32 +95,24 @@ VARIANTS = {
                             "materials.sand.conveyed_spreading=16"],
     # ... with the static test leaving out the push into the bed (materials.sand.static_test
     # = bed_contact, sph/rheology.py): the set of t21_scour.yaml
-    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact": BED_LOG_LAW + CONTACT
-    + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
-                                         "materials.sand.conveyed_spreading=16",
-                                         "materials.sand.static_test=bed_contact"],
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact": T21_SET,
+    # ... with one evaluation of the rates per step (numerics.integrator = lagged_predictor,
+    # sph/integrator.py)
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_lagged": T21_SET
+    + ["numerics.integrator=lagged_predictor"],
     # ... with the conveyed path on the held bed's tangent (materials.sand.conveyed_path =
     # bed_tangent, sph/bed_load.py)
-    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_tangent": BED_LOG_LAW + CONTACT
-    + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
-                                         "materials.sand.conveyed_spreading=16",
-                                         "materials.sand.static_test=bed_contact",
-                                         "materials.sand.conveyed_path=bed_tangent"],
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_tangent": T21_SET
+    + ["materials.sand.conveyed_path=bed_tangent"],
     # the set of t21_scour.yaml with the conveyed particles showing their neighbours the
     # conveying velocity (materials.sand.conveyed_velocity = conveying, sph/bed_load.py)
-    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_conveying": BED_LOG_LAW
-    + CONTACT + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
-                                                   "materials.sand.conveyed_spreading=16",
-                                                   "materials.sand.static_test=bed_contact",
-                                                   "materials.sand.conveyed_velocity=conveying"],
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_conveying": T21_SET
+    + ["materials.sand.conveyed_velocity=conveying"],
     # the set of t21_scour.yaml with the conveyed row's flux relaxed over the saturation
     # length L = 2.2 (rho_s / rho_w) d50 = 10.5 mm (Claudin & Andreotti 2006;
     # materials.sand.saturation_length, sph/bed_load.py)
-    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_saturation": BED_LOG_LAW
-    + CONTACT + MULTIPHASE + RELAXED + BED_LOAD + ["numerics.bed_continuity=normal",
-                                                   "materials.sand.conveyed_spreading=16",
-                                                   "materials.sand.static_test=bed_contact",
-                                                   "materials.sand.saturation_length=0.0105"],
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_saturation": T21_SET
+    + ["materials.sand.saturation_length=0.0105"],
     # the defaults with the bed (sand at c >= c2) a wall for k and eps (sph/turbulence.py)
     "harmonic_shields_bed_wall_c2": DEFAULTS + ["turbulence.bed_as_wall_above=c2"],
 }

@@ -1,4 +1,7 @@
-"""Inflow and outflow buffers on the fixed-bed sill scene (T21 geometry, paper Sect. 2)."""
+"""Inflow and outflow buffers on the fixed-bed sill scene (T21 geometry, paper Sect. 2), with
+both integrators (numerics.integrator: two_stage, the paper's; lagged_predictor, whose
+predictor reuses the last step's rates and must evaluate them afresh when an inflow particle
+is released into the flow)."""
 import numpy as np
 import pytest
 
@@ -13,11 +16,12 @@ TARGET = RHO * U_C * H1                  # 32.93 kg/m/s per unit width
 REMOVED = ("removed_mass_kg_per_m", "backflow_mass_kg_per_m", "escaped_mass_kg_per_m")
 
 
-@pytest.fixture(scope="module")
-def log(tmp_path_factory):
+@pytest.fixture(scope="module", params=["two_stage", "lagged_predictor"])
+def log(tmp_path_factory, request):
     out = tmp_path_factory.mktemp("sill")
     scene = load_scene(SCENES / "sill_fixed_bed.yaml",
-                       ["output.end_time=3.0", "output.interval=1.0", "output.log_every=10"])
+                       ["output.end_time=3.0", "output.interval=1.0", "output.log_every=10",
+                        f"numerics.integrator={request.param}"])
     summary = run_scene(scene, out, progress=False)
     assert summary.status == "complete", summary.message
     return read_log(out)

@@ -120,6 +120,7 @@ class Model:
         self.moving_parts = None           # ... in one run per thread of equal pair work
         self.geometry_ids = None           # ... and the wall particles near them
         self.builds = 0
+        self.evaluations = 0    # of the rates (two per step; about one with lagged_predictor)
         self.volume = np.zeros(capacity)
         self.p_over_rho2 = np.zeros(capacity)
         self.density_excess = np.zeros(capacity)
@@ -152,6 +153,9 @@ class Model:
         self.walls_only_push = self.numerics["wall_pressure"] in ("push_only", "local")
         self.local_wall = 1.0 if self.numerics["wall_pressure"] == "local" else 0.0
         self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
+        # the state's layout and kinds when the rates were last evaluated (lagged predictor)
+        self.layout_of_rates = -1
+        self.kind_of_rates = None
         self.shifting_coefficient = self.numerics["particle_shifting"]
         if self.shifting_coefficient > 0.0:      # a scene without shifting holds none of it
             self.shifting_work = np.zeros((4, capacity))
@@ -276,6 +280,7 @@ class Model:
 
     def evaluate(self, s: ParticleState) -> None:
         """Rates of change a, D rho/Dt and the XSPH velocity of the current state."""
+        self.evaluations += 1
         self.find_neighbours(s)
         for hook in self._hooks("after_neighbours"):
             hook(self, s)
@@ -289,6 +294,17 @@ class Model:
         self.sweep_forces(s)
         for hook in self._hooks("after_forces"):
             hook(self, s)
+        if self.lagged_predictor:
+            self.layout_of_rates = s.layout
+            self.kind_of_rates = s.kind[:s.n].copy()
+
+    def rates_still_apply(self, s: ParticleState) -> bool:
+        """Whether the last evaluation's rates belong to the particles as they are now (the
+        lagged predictor's stage 1): not after the particles were renumbered (a sort, an
+        append, a removal) or changed kind (an inflow particle released into the flow, whose
+        turbulence rates and wall distance were never evaluated as a fluid particle's)."""
+        return (s.layout == self.layout_of_rates
+                and np.array_equal(s.kind[:s.n], self.kind_of_rates))
 
     def sweep_walls(self, s: ParticleState) -> None:
         """Pressure (Eq. 1) of the moving particles, Adami wall pressures and ghost
@@ -365,7 +381,7 @@ class Model:
                                    s.x_old, s.z_old, s.u_old, s.w_old, s.rho_old)
         for hook in self._hooks("save_step_start"):
             hook(self, s)
-        if not (self.lagged_predictor and self.steps_done > 0):
+        if not (self.lagged_predictor and self.rates_still_apply(s)):
             self.evaluate(s)        # else: stage 1 reuses the last step's rates
         maxima = timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID)
         dt, limit = timestep.stable_time_step(self.h, self.sound_speed,
@@ -447,7 +463,8 @@ class Model:
             hook(self, s, fraction_dt)
 
     def log_fields(self, s: ParticleState) -> dict:
-        fields = {"n_escaped": self.escaped, "escaped_mass_kg_per_m": self.escaped_mass}
+        fields = {"n_escaped": self.escaped, "escaped_mass_kg_per_m": self.escaped_mass,
+                  "n_evaluations": self.evaluations}
         for hook in self._hooks("log_fields"):
             fields.update(hook(self, s))
         return fields

@@ -1,24 +1,29 @@
-"""T21 with the resting sediment skipped (``materials.sand.skip_resting``) against every
-particle computed: the bed, the scour depth, the mass balances and the resting count.
+"""T21 with one scene option at two values, against the spread of the run itself: the bed,
+the scour depth, the mass balances and the resting count.
 
-    python benchmarks/resting_sediment.py [--dx 0.0125] [--end 20] [--runs DIR]
+    python benchmarks/option_spread.py [--option KEY --values BASE OTHER] [--name NAME]
+                                       [--dx 0.0125] [--end 20] [--runs DIR]
+
+Defaults: ``materials.sand.skip_resting`` false / true (every particle computed against the
+resting sediment skipped), name ``resting_sediment``; ``--option numerics.integrator
+--values two_stage lagged_predictor --name lagged_predictor`` checks the integrator.
 
 A run of T21 is chaotic: two runs that differ in round-off alone drift apart. So the script
-runs four, one thread each (``scoursph run``, into DIR/<name>, default
-benchmarks/results/resting_sediment_runs, unless a run's records are already there): every
-particle computed and the resting ones skipped, each with the particles re-sorted by cell
-every 20 steps (the default) and every 19 (``numerics.sort_every``: the same physics, sums
-in another order). The pairs that differ in the sort only measure the spread of the run
+runs four, one thread each (``scoursph run``, into DIR/<run>, default
+benchmarks/results/NAME_runs, unless a run's records are already there): the option at BASE
+(runs ``base``) and at OTHER (``other``), each with the particles re-sorted by cell every 20
+steps (the default) and every 19 (``numerics.sort_every``: the same physics, sums in another
+order; ``*_sort19``). The pairs that differ in the sort only measure the spread of the run
 itself; the pairs that differ in the option are to be compared with that spread.
 
-Writes benchmarks/results/resting_sediment.csv, one row per pair: the largest RMS difference
-of the bed level z_b over x = 0-1.2 m between records [m], the RMS difference of the bed
-averaged over the second half of the run [m], the largest and the RMS difference of z_s over
-the records [m]; and resting_sediment_summary.csv, per run: its wall time [s] (runs that
-shared the cores: not a speed measurement, ``scene_throughput.py`` is), the largest residual
-of the water's and the sediment's mass balances [kg/m], and the resting and frozen particles
-over the run (median, least, most). The plot resting_sediment.png shows the beds at the end,
-z_s against t, and the resting count.
+Writes benchmarks/results/NAME.csv, one row per pair: the largest RMS difference of the bed
+level z_b over x = 0-1.2 m between records [m], the RMS difference of the bed averaged over
+the second half of the run [m], the largest and the RMS difference of z_s over the records
+[m]; and NAME_summary.csv, per run: its wall time [s] (runs that shared the cores: not a
+speed measurement, ``scene_throughput.py`` is), its steps, the largest residual of the
+water's and the sediment's mass balances [kg/m], and the resting and frozen particles over
+the run (median, least, most). The plot NAME.png shows the beds at the end, z_s against t,
+and the resting and frozen counts of the OTHER run.
 """
 import argparse
 import json
@@ -34,22 +39,21 @@ from scoursph.io.records import read_bed_record, read_scour_record
 REPO = Path(__file__).resolve().parents[1]
 RESULTS = REPO / "benchmarks" / "results"
 BED_X = (0.0, 1.2)      # [m] the reach of the bed compared
-# name: (skip_resting, sort_every)
-RUNS = {"full": ("false", 20), "full_sort19": ("false", 19), "skip": ("true", 20),
-        "skip_sort19": ("true", 19)}
-PAIRS = [("full", "full_sort19", "spread: sort order, every particle"),
-         ("skip", "skip_sort19", "spread: sort order, resting skipped"),
-         ("full", "skip", "option, sorted every 20 steps"),
-         ("full_sort19", "skip_sort19", "option, sorted every 19 steps")]
+# run: (which of the two option values, sort_every)
+RUNS = {"base": (0, 20), "base_sort19": (0, 19), "other": (1, 20), "other_sort19": (1, 19)}
+PAIRS = [("base", "base_sort19", "spread: sort order, option at BASE"),
+         ("other", "other_sort19", "spread: sort order, option at OTHER"),
+         ("base", "other", "option, sorted every 20 steps"),
+         ("base_sort19", "other_sort19", "option, sorted every 19 steps")]
 
 
-def start_run(out: Path, dx: float, end: float, skip: str, sort_every: int):
-    """``scoursph run`` of T21 in the background (one thread)."""
+def start_run(out: Path, dx: float, end: float, option: str, value: str, sort_every: int):
+    """``scoursph run`` of T21 with option = value, in the background (one thread)."""
     command = [sys.executable, "-m", "scoursph.cli", "run",
                str(REPO / "config/scenes/t21_scour.yaml"), "--out", str(out), "--quiet",
                "--threads", "1",
                "--set", f"resolution.dx={dx}", "--set", f"output.end_time={end}",
-               "--set", f"materials.sand.skip_resting={skip}",
+               "--set", f"{option}={value}",
                "--set", f"numerics.sort_every={sort_every}"]
     return subprocess.Popen(command, cwd=REPO)
 
@@ -94,7 +98,8 @@ def summarise(name: str, path: Path) -> dict:
     log = read_log(path)
     resting = log["n_resting"] if "n_resting" in log else pd.Series(np.zeros(len(log)))
     return {"run": name, "wall_time_s": float(log["wall_time_s"].iloc[-1]),
-            "t_end_s": float(log["t"].iloc[-1]), **mass_residuals(log),
+            "t_end_s": float(log["t"].iloc[-1]), "steps": int(log["step"].iloc[-1]),
+            **mass_residuals(log),
             "resting_median": float(resting.median()), "resting_min": int(resting.min()),
             "resting_max": int(resting.max()), "frozen_median": float(log["n_frozen"].median()),
             "particles_median": float(log["n_particles"].median())}
@@ -107,18 +112,19 @@ def plot(runs: dict, path: Path) -> None:
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for name, run in runs.items():
-        style = "-" if name.startswith("full") else "--"
+        style = "-" if name.startswith("base") else "--"
         bed = read_bed_record(run)
         axes[0].plot(bed["x"], bed.isel(time=-1), style, lw=1, label=name)
         scour = read_scour_record(run)
         axes[1].plot(scour.index, scour["max_depth"] * 1e3, style, lw=1, label=name)
         log = read_log(run)
-        if name == "skip":
-            axes[2].plot(log["t"], log["n_resting"], label="resting")
+        if name == "other":
+            if "n_resting" in log:
+                axes[2].plot(log["t"], log["n_resting"], label="resting")
             axes[2].plot(log["t"], log["n_frozen"], label="frozen")
     axes[0].set(xlabel="x [m]", ylabel="bed level z_b [m]", title="bed at the end")
     axes[1].set(xlabel="t [s]", ylabel="z_s [mm]", title="deepest point below the original bed")
-    axes[2].set(xlabel="t [s]", ylabel="particles", title="sediment particles (resting skipped)")
+    axes[2].set(xlabel="t [s]", ylabel="particles", title="sediment particles (OTHER run)")
     for ax in axes:
         ax.legend(fontsize=7)
     fig.tight_layout()
@@ -128,23 +134,32 @@ def plot(runs: dict, path: Path) -> None:
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--option", default="materials.sand.skip_resting",
+                        help="the scene key compared (default: %(default)s)")
+    parser.add_argument("--values", nargs=2, default=["false", "true"],
+                        metavar=("BASE", "OTHER"))
+    parser.add_argument("--name", default="resting_sediment",
+                        help="prefix of the output files (default: %(default)s)")
     parser.add_argument("--dx", type=float, default=0.0125)
     parser.add_argument("--end", type=float, default=20.0)
-    parser.add_argument("--runs", type=Path, default=RESULTS / "resting_sediment_runs")
+    parser.add_argument("--runs", type=Path,
+                        help="where the runs go (default: benchmarks/results/NAME_runs)")
     args = parser.parse_args()
-    runs = {name: args.runs / name for name in RUNS}
-    started = [start_run(path, args.dx, args.end, *RUNS[name]) for name, path in runs.items()
-               if not (path / "records.h5").exists()]
+    runs_dir = args.runs or RESULTS / f"{args.name}_runs"
+    runs = {name: runs_dir / name for name in RUNS}
+    started = [start_run(path, args.dx, args.end, args.option, args.values[RUNS[name][0]],
+                         RUNS[name][1])
+               for name, path in runs.items() if not (path / "records.h5").exists()]
     for process in started:
         if process.wait() != 0:
-            raise SystemExit(f"a T21 run failed (exit {process.returncode}): see {args.runs}")
+            raise SystemExit(f"a T21 run failed (exit {process.returncode}): see {runs_dir}")
     table = pd.DataFrame([{"a": a, "b": b, "pair": what, **compare_pair(runs[a], runs[b])}
                           for a, b, what in PAIRS])
     summary = pd.DataFrame([summarise(name, path) for name, path in runs.items()])
     RESULTS.mkdir(parents=True, exist_ok=True)
-    table.to_csv(RESULTS / "resting_sediment.csv", index=False)
-    summary.to_csv(RESULTS / "resting_sediment_summary.csv", index=False)
-    plot(runs, RESULTS / "resting_sediment.png")
+    table.to_csv(RESULTS / f"{args.name}.csv", index=False)
+    summary.to_csv(RESULTS / f"{args.name}_summary.csv", index=False)
+    plot(runs, RESULTS / f"{args.name}.png")
     with pd.option_context("display.width", 200, "display.float_format", "{:.3g}".format):
         print(table.to_string(index=False))
         print(summary.to_string(index=False))
