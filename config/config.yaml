@@ -29,10 +29,8 @@ simulations:
       dx8mm_60s:               # dx = 8.5 mm (1.47x the particles across h_c), first 60 s
         - resolution.dx=0.0085
         - output.end_time=60.0
-      # the granular constants' variants (Sect. 3.1), 0-60 s at the main run's dx. Not in the
-      # default sensitivity list: one took 951 s beside the pipeline's other jobs (etamax0.1),
-      # and the five do not fit in the profile's 90 minutes (docs/benchmarks.md); build them
-      # with e.g. `snakemake --cores all results/sims/t21_scour/phi35/records.h5`
+      # the granular constants' variants (Sect. 3.1), 0-60 s at the main run's dx, in the
+      # sensitivity figure (t21.sensitivity below)
       phi35:
         - resolution.dx=0.0125
         - output.end_time=60.0
@@ -58,7 +56,8 @@ t21:
   simulation: t21_scour
   main: dx12mm                 # the run that Figs. 3-13 show
   table2: {model: dx12mm, reference: dx8mm_60s}   # without measurements: model run vs the finest run
-  sensitivity: [dx12mm, dx8mm_60s]   # run and overlaid in results/figures/sensitivity_scour
+  # run and overlaid in results/figures/sensitivity_scour
+  sensitivity: [dx12mm, dx8mm_60s, phi35, phi45, etamax0.1, cohesion0, cohesion20]
   early_time_s: 2.0            # "beginning of erosive action" (Figs. 7-8)
   equilibrium_time_s: 165.0    # "stable configuration" (Figs. 4, 7, 9, 10; Table 2)
   mean_window_s: 5.0           # time-mean fields over [t - window, t] (Fig. 4, Table 2)

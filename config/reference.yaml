@@ -20,7 +20,7 @@ simulations:
 t21:
   main: dx5mm_70s
   table2: {model: dx12mm, reference: dx5mm_70s}
-  sensitivity: [dx5mm_70s, dx12mm, dx8mm_60s]
+  sensitivity: [dx5mm_70s, dx12mm, dx8mm_60s, phi35, phi45, etamax0.1, cohesion0, cohesion20]
   equilibrium_time_s: 69.0     # the run ends at 70 s, before the paper's equilibrium (165 s)
   snapshot_times_s: [0.0, 2.0, 10.0, 30.0, 63.0, 65.0, 70.0]
   profile_times_s: [2.0, 10.0, 30.0, 63.0, 65.0, 69.0]

@@ -109,10 +109,17 @@ turbulence:
 # (bed_continuity: normal, sph/bed_interface.py; over the immobile bed of the periodic channel
 # the whole relative velocity makes the uniform flow linearly unstable, docs/granular.md,
 # "The water's continuity at the bed")
+# chosen (speed, not physics): one evaluation of the rates per step (integrator:
+# lagged_predictor, sph/integrator.py; the paper's two-stage scheme evaluates twice): 1.53x /
+# 1.55x the steps per second at dx = 5 mm on 1 / 2 threads; over 0-20 s at 12.5 mm the bed
+# and z_s differ from the two-stage runs' by 1.1-1.4 times as much as two two-stage runs
+# that differ in round-off alone; the still-water bed and the bed-load channel give the
+# two-stage values (docs/benchmarks.md, "One evaluation per step"). The paper's scheme:
+# --set numerics.integrator=two_stage
 numerics: {wall_slip: no_slip, density_diffusion_interface: same_phase,
            interface_viscosity: harmonic, wall_roughness: 0.0045, bed_roughness: 0.0045,
            pressure_term: colagrossi_landrini, continuity: volume, pair_contact: 0.01,
-           bed_continuity: normal}
+           bed_continuity: normal, integrator: lagged_predictor}
 output:
   end_time: 180.0
   interval: 1.0

@@ -7,8 +7,8 @@ submerged weight (rho_b - rho_w) g d in the pressure of Eq. 4. Measured with
 ``scoursph.post.bed_at_rest``; the table over dx, freezing and the interface options is
 benchmarks/bed_at_rest.py and docs/granular.md.
 
-The default suite runs dx = 12.5 mm (the default T21 resolution) with the scene's defaults;
-dx = 10 and 5 mm and freezing off are slow.
+The default suite runs dx = 12.5 mm (the default T21 resolution) with the scene's defaults,
+with both integrators; dx = 10 and 5 mm and freezing off are slow.
 """
 import numpy as np
 import pytest
@@ -47,9 +47,10 @@ def check_surfaces(states, dx, limit_in_dx):
     return sand, water
 
 
-@pytest.fixture(scope="module")
-def default_bed(tmp_path_factory):
-    return run_60s(tmp_path_factory, 0.0125)
+@pytest.fixture(scope="module", params=["two_stage", "lagged_predictor"])
+def default_bed(tmp_path_factory, request):
+    """dx = 12.5 mm with the paper's integrator and with T21's (one evaluation per step)."""
+    return run_60s(tmp_path_factory, 0.0125, f"numerics.integrator={request.param}")
 
 
 def test_sand_surface_stays_within_a_tenth_of_a_particle(default_bed):
