@@ -144,8 +144,18 @@ def run_threads(wildcards):
 
 def run_priority(wildcards):
     """Scheduling priority of a run_sph job: the T21 runs, each far longer than any other job,
-    start first, so that the pipeline's other jobs fill the cores around them."""
-    return 10 if wildcards.simulation == T21["simulation"] else 0
+    start first, the costliest first, so that the pipeline's other jobs fill the cores around
+    them. A run's cost goes as end_time / dx^3 (particles as 1 / dx^2, steps as 1 / dx): 10
+    plus the seconds of flow it simulates counted at dx = 12.5 mm."""
+    if wildcards.simulation != T21["simulation"]:
+        return 0
+    import yaml
+    with open(config["simulations"][wildcards.simulation]["scene"]) as f:
+        scene = yaml.safe_load(f)
+    settings = dict(o.split("=", 1) for o in variant_overrides(wildcards))
+    dx = float(settings.get("resolution.dx", scene["resolution"]["dx"]))
+    end_time = float(settings.get("output.end_time", scene["output"]["end_time"]))
+    return 10 + round(end_time * (0.0125 / dx) ** 3)
 
 
 # ---- the studies (workflow/rules/studies.smk) ----
