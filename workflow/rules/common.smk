@@ -149,7 +149,6 @@ def run_priority(wildcards):
     plus the seconds of flow it simulates counted at dx = 12.5 mm."""
     if wildcards.simulation != T21["simulation"]:
         return 0
-    import yaml
     with open(config["simulations"][wildcards.simulation]["scene"]) as f:
         scene = yaml.safe_load(f)
     settings = dict(o.split("=", 1) for o in variant_overrides(wildcards))
