@@ -78,9 +78,12 @@ def column_profiles(snapshot, columns: int, previous=None):
     return eta - eta.mean(), speed
 
 
-def wave_table(run: Path, dx: float, until: float, modes: list) -> pd.DataFrame:
+def wave_table(run: Path, dx: float, until: float, modes: list):
+    """(the table of modes, one row per snapshot and mode; {t [s]: eta(x) [m]} of every
+    snapshot read), reading each snapshot once."""
     columns = int(round(LENGTH / dx))
     rows = []
+    levels = {}
     previous = None
     for k in range(snapshot_count(run)):
         snapshot = read_snapshot(run, k)
@@ -88,6 +91,7 @@ def wave_table(run: Path, dx: float, until: float, modes: list) -> pd.DataFrame:
         if time > until:
             break
         eta, speed = column_profiles(snapshot, columns, previous)
+        levels[time] = eta
         previous = snapshot
         eta_modes = np.fft.rfft(eta) / columns * 2.0
         speed_modes = np.fft.rfft(speed - speed.mean()) / columns * 2.0
@@ -105,7 +109,7 @@ def wave_table(run: Path, dx: float, until: float, modes: list) -> pd.DataFrame:
         phase = np.unwrap(part["eta_phase_rad"].to_numpy())
         speed = -LENGTH / (2 * np.pi * m) * np.gradient(phase, part["t_s"].to_numpy())
         table.loc[part.index, "crest_speed_m_s"] = speed
-    return table
+    return table, levels
 
 
 def summarise(table: pd.DataFrame, dx: float) -> pd.DataFrame:
@@ -128,7 +132,7 @@ def summarise(table: pd.DataFrame, dx: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plot(run: Path, table: pd.DataFrame, dx: float, path: Path) -> None:
+def plot(run: Path, table: pd.DataFrame, levels: dict, dx: float, path: Path) -> None:
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for m, part in table.groupby("mode"):
         label = f"mode {m} ({LENGTH / m * 100:.0f} cm)"
@@ -138,12 +142,10 @@ def plot(run: Path, table: pd.DataFrame, dx: float, path: Path) -> None:
     axes[0].set(xlabel="t [s]", ylabel="|eta_m| [mm]", title="bed-level modes")
     axes[1].set(xlabel="t [s]", ylabel="lead of u_b over eta [deg]",
                 title="conveyed speed's phase against the bed", ylim=(-180, 180))
-    columns = int(round(LENGTH / dx))
-    times = sorted(table["t_s"].unique())
+    times = sorted(levels)
     for time in times[:: max(1, len(times) // 5)]:
-        k = int(np.argmin(np.abs(np.array(times) - time)))
-        eta, _ = column_profiles(read_snapshot(run, k), columns)   # the level needs no speed
-        axes[2].plot((np.arange(columns) + 0.5) * dx, eta * 1e3, label=f"t = {time:.2f} s")
+        eta = levels[time]
+        axes[2].plot((np.arange(eta.size) + 0.5) * dx, eta * 1e3, label=f"t = {time:.2f} s")
     axes[2].set(xlabel="x [m]", ylabel="eta [mm]", title="bed level less its mean")
     for ax in axes:
         ax.legend(fontsize=7)
@@ -160,9 +162,9 @@ def main():
     parser.add_argument("--modes", type=int, nargs="+", default=[1, 2, 3, 4, 5, 6])
     args = parser.parse_args()
     dx = float(read_snapshot(args.run, 0).attrs["dx"])
-    table = wave_table(args.run, dx, args.until, args.modes)
+    table, levels = wave_table(args.run, dx, args.until, args.modes)
     table.to_csv(args.run / "bed_wave.csv", index=False)
-    plot(args.run, table, dx, args.run / "bed_wave.png")
+    plot(args.run, table, levels, dx, args.run / "bed_wave.png")
     with pd.option_context("display.width", 200, "display.float_format", "{:.4g}".format):
         print(summarise(table, dx).to_string(index=False))
 
