@@ -42,7 +42,8 @@ def load_state(path, scene):
     if n > state.capacity:
         raise SystemExit(f"{path}: {n} particles exceed the scene's capacity {state.capacity}")
     for name, values in state.arrays.items():
-        values[:n] = saved[name]
+        # a field that the saving code did not have (one added since) starts at zero
+        values[:n] = saved[name] if name in saved.files else 0
     state.n = n
     state.layout += 1
     return state, model

@@ -1,7 +1,7 @@
 """Inflow and outflow buffers on the fixed-bed sill scene (T21 geometry, paper Sect. 2), with
 both integrators (numerics.integrator: two_stage, the paper's; lagged_predictor, whose
-predictor reuses the last step's rates and must evaluate them afresh when an inflow particle
-is released into the flow)."""
+predictor reuses the last step's rates and holds an inflow particle released into the flow
+at its buffer's motion until it has rates of its own)."""
 import numpy as np
 import pytest
 
@@ -54,3 +54,15 @@ def test_inflow_rate_in_every_one_second_window(log):
 def test_buffer_counts_are_logged(log):
     assert (log["n_inflow"] > 0).all() and (log["n_outflow"] > 0).iloc[-1]
     assert log["n_removed"].iloc[-1] > 0
+
+
+def test_the_lagged_predictor_evaluates_the_rates_once_per_step(log, request):
+    """Lagged predictor: one evaluation of the rates at the start and one per step, whatever
+    the sorts, the inflow's releases, the outlet's removals and the passages into the outflow
+    buffer did in between (the rates follow the particles; an entrant keeps its buffer's
+    motion for the predictor's half step). The two-stage scheme: two per step."""
+    last = log.iloc[-1]
+    steps, evaluations = int(last["step"]), int(last["n_evaluations"])
+    print(f"{steps} steps, {evaluations} evaluations, {int(last['n_entered'])} particles entered")
+    lagged = request.node.callspec.params["log"] == "lagged_predictor"
+    assert evaluations == 1 + (1 if lagged else 2) * steps

@@ -110,8 +110,6 @@ class GranularPhase:
         self.wet_surface = np.zeros(0, dtype=np.int8)
         self.flow_u = np.zeros(0)
         self.flow_w = np.zeros(0)
-        self.convey_u = np.zeros(0)
-        self.convey_w = np.zeros(0)
         if self.bed_load:
             self.advance = self._positions_moved
             self.bed_load_speed_scale = bed_load.speed_scale(
@@ -155,8 +153,8 @@ class GranularPhase:
         """After the integrator's update: the conveyed surface layer moved (``bed_load``), and
         the summation density no longer that of the positions."""
         if self.bed_load:
-            bed_load.advance_conveyed(s.n, s.frozen, s.x, s.z, s.x_old, s.z_old, self.convey_u,
-                                      self.convey_w, fraction_dt, model.grid.x_min,
+            bed_load.advance_conveyed(s.n, s.frozen, s.x, s.z, s.x_old, s.z_old, s.convey_u,
+                                      s.convey_w, fraction_dt, model.grid.x_min,
                                       model.period_x, self.carry_conveying_velocity, s.u, s.w)
         self.density_is_current = False
 
@@ -205,8 +203,6 @@ class GranularPhase:
                 self.wet_surface = np.zeros(capacity, dtype=np.int8)
                 self.flow_u = np.zeros(capacity)
                 self.flow_w = np.zeros(capacity)
-                self.convey_u = np.zeros(capacity)
-                self.convey_w = np.zeros(capacity)
                 # the skeleton pressure itself where the surface model is the skeleton's
                 self.surface_depth = (self.skeleton if self.surface_model is self.skeleton_model
                                       else np.zeros(capacity))
@@ -284,14 +280,14 @@ class GranularPhase:
                 n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale,
-                *self._normals_if(self.tangent_path, model), s.frozen, self.convey_u,
-                self.convey_w, self._relaxed_number(model, s))
+                *self._normals_if(self.tangent_path, model), s.frozen, s.convey_u,
+                s.convey_w, self._relaxed_number(model, s))
             if self.conveyed_spreading > 0.0:
                 bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
                                              model.neighbours, model.moving_count, model.h,
                                              model.period_x, model.dx,
                                              self.conveyed_spreading, *model.bed_normals,
-                                             self.convey_u, self.convey_w)
+                                             s.convey_u, s.convey_w)
 
     def _relaxed_number(self, model, s):
         """q* of the wet surface relaxed over the saturation length (``bed_load``), or None

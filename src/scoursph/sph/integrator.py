@@ -5,7 +5,9 @@ One step of length dt, with R(.) the rates of the force sweep and v~ the XSPH ve
     stage 2:  R*  = R(y*);   x^{n+1} = x^n + dt v~*,  v^{n+1} = v^n + dt a*,  rho^{n+1} = rho^n + dt Drho*
 With numerics.integrator = lagged_predictor, stage 1 reuses the rates of the previous step's
 stage 2 (R^{n-1/2} instead of R^n; the first step evaluates them): one evaluation per step, as
-PySPH's PECIntegrator, at the price of a predictor that lags by half a step. It is there for a
+PySPH's PECIntegrator, at the price of a predictor that lags by half a step. A particle that
+entered the flow since the last evaluation has no such rates and takes zero ones for stage 1
+(``hold_entrants``): it keeps its buffer's motion for that half step. It is there for a
 like-for-like speed comparison (benchmarks/peer_pysph.py); the paper's method is two_stage.
 Only fluid particles move; walls stay where they are, and so do frozen particles (``frozen``
 = 1), whose velocity is held at zero while their density keeps evolving (the conveyed surface layer,
@@ -59,3 +61,24 @@ def advance_from_step_start(n, fraction_dt, kind, moving_kind, frozen, x, z, u, 
         u[i] = u_old[i] + fraction_dt * ax[i]
         w[i] = w_old[i] + fraction_dt * az[i]
         rho[i] = rho_old[i] + fraction_dt * drho[i]
+
+
+@njit(parallel=True, cache=True)
+def hold_entrants(n, kind, moving_kind, fluid_at_rates, frozen, ax, az, drho, xsph_u, xsph_w,
+                  dk, deps, wall_y):
+    """Zero stage-1 rates for the moving particles that were not moving ones at the last
+    evaluation (fluid_at_rates = 0: an inflow particle released since; the lagged
+    predictor): velocity, density, k and eps unchanged and the position advanced at the
+    velocity the buffer gave it, as the buffer moved it; not held (frozen 0), and no wall
+    distance (wall_y = 1e300, the eps floor's 'no wall') until stage 2 evaluates it."""
+    for i in prange(n):
+        if kind[i] == moving_kind and fluid_at_rates[i] == 0:
+            frozen[i] = 0
+            ax[i] = 0.0
+            az[i] = 0.0
+            drho[i] = 0.0
+            xsph_u[i] = 0.0
+            xsph_w[i] = 0.0
+            dk[i] = 0.0
+            deps[i] = 0.0
+            wall_y[i] = 1.0e300

@@ -153,9 +153,6 @@ class Model:
         self.walls_only_push = self.numerics["wall_pressure"] in ("push_only", "local")
         self.local_wall = 1.0 if self.numerics["wall_pressure"] == "local" else 0.0
         self.lagged_predictor = self.numerics["integrator"] == "lagged_predictor"
-        # the state's layout and kinds when the rates were last evaluated (lagged predictor)
-        self.layout_of_rates = -1
-        self.kind_of_rates = None
         self.shifting_coefficient = self.numerics["particle_shifting"]
         if self.shifting_coefficient > 0.0:      # a scene without shifting holds none of it
             self.shifting_work = np.zeros((4, capacity))
@@ -295,16 +292,23 @@ class Model:
         for hook in self._hooks("after_forces"):
             hook(self, s)
         if self.lagged_predictor:
-            self.layout_of_rates = s.layout
-            self.kind_of_rates = s.kind[:s.n].copy()
+            np.equal(s.kind[:s.n], KIND_FLUID, out=s.fluid_at_rates[:s.n], casting="unsafe")
 
-    def rates_still_apply(self, s: ParticleState) -> bool:
-        """Whether the last evaluation's rates belong to the particles as they are now (the
-        lagged predictor's stage 1): not after the particles were renumbered (a sort, an
-        append, a removal) or changed kind (an inflow particle released into the flow, whose
-        turbulence rates and wall distance were never evaluated as a fluid particle's)."""
-        return (s.layout == self.layout_of_rates
-                and np.array_equal(s.kind[:s.n], self.kind_of_rates))
+    def predictor_rates(self, s: ParticleState) -> None:
+        """The rates of stage 1. Two-stage: evaluated at the step's start. Lagged predictor:
+        the last step's corrector rates, which are state arrays and so follow the particles
+        through a sort, an append or a removal (a particle that left the flow into the
+        outflow buffer is moved by the buffer, not by them); a particle that entered the flow
+        since that evaluation (an inflow particle released at the end of the last step) has
+        none of its own and keeps its buffer's motion for the half step
+        (``integrator.hold_entrants``); stage 2 evaluates it with the rest. The first step
+        evaluates them."""
+        if not self.lagged_predictor or self.evaluations == 0:
+            self.evaluate(s)
+        else:
+            integrator.hold_entrants(s.n, s.kind, KIND_FLUID, s.fluid_at_rates, s.frozen,
+                                     s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, s.dk, s.deps,
+                                     s.wall_y)
 
     def sweep_walls(self, s: ParticleState) -> None:
         """Pressure (Eq. 1) of the moving particles, Adami wall pressures and ghost
@@ -381,8 +385,7 @@ class Model:
                                    s.x_old, s.z_old, s.u_old, s.w_old, s.rho_old)
         for hook in self._hooks("save_step_start"):
             hook(self, s)
-        if not (self.lagged_predictor and self.rates_still_apply(s)):
-            self.evaluate(s)        # else: stage 1 reuses the last step's rates
+        self.predictor_rates(s)
         maxima = timestep.rate_maxima(n, s.u, s.w, s.ax, s.az, s.nu, s.kind, KIND_FLUID)
         dt, limit = timestep.stable_time_step(self.h, self.sound_speed,
                                               self.numerics["courant"], *maxima)

@@ -39,14 +39,19 @@ FLOAT_FIELDS = (
     # copies at the start of the time step (two-stage integrator)
     "x_old", "z_old", "u_old", "w_old", "rho_old",
     # granular phase (used only by scenes with sediment): concentration c (Eq. 3) [-] and
-    # strain-rate norm ||s|| (Eqs. 4-5) [1/s]
-    "conc", "strain_rate",
+    # strain-rate norm ||s|| (Eqs. 4-5) [1/s]; the velocity along which a conveyed surface
+    # particle's position moves (``bed_load``, frozen = 2) [m/s]
+    "conc", "strain_rate", "convey_u", "convey_w",
     # unit normal of the wall surface at a wall particle, out of the wall (numerics.wall_contact
     # = normal; zero elsewhere and with the radial contact force) [-]
     "wall_nx", "wall_nz",
 )
-INT_FIELDS = ("kind", "phase", "frozen")   # frozen = 1: held in place (granular phase)
+# frozen = 1: held in place (granular phase); fluid_at_rates = 1: a moving (fluid) particle
+# when the rates were last evaluated, 0 for one appended since (the lagged predictor's test,
+# ``Model.predictor_rates``)
+INT_FIELDS = ("kind", "phase", "frozen", "fluid_at_rates")
 ID_FIELD = "pid"      # persistent particle id (int64), survives re-sorting
+ALLOCATED_VALUE = {"m11": 1.0, "m22": 1.0}     # the fields a new state does not start at 0
 
 
 @dataclass
@@ -76,12 +81,15 @@ class ParticleState:
         arrays = {name: np.zeros(capacity, dtype=np.float64) for name in FLOAT_FIELDS}
         arrays.update({name: np.zeros(capacity, dtype=np.int8) for name in INT_FIELDS})
         arrays[ID_FIELD] = np.zeros(capacity, dtype=np.int64)
-        arrays["m11"][:] = 1.0
-        arrays["m22"][:] = 1.0
+        for name, value in ALLOCATED_VALUE.items():
+            arrays[name][:] = value
         return cls(n=0, capacity=capacity, arrays=arrays)
 
     def append(self, **columns) -> None:
-        """Append particles given as equal-length arrays (missing float fields stay zero).
+        """Append particles given as equal-length arrays; every field they do not give takes
+        its value of a freshly allocated state (zero; the identity for the renormalization
+        matrix), not what a removed particle left in the slot: a new particle is not held
+        (``frozen`` 0) and has no rates of its own yet (``fluid_at_rates`` 0).
         Each gets a new id (``pid``), one more than the last given, unless the columns give
         theirs: an id is never given twice, also after particles were removed."""
         count = len(next(iter(columns.values())))
@@ -92,10 +100,17 @@ class ParticleState:
         if ids is None:
             ids = np.arange(self.next_pid, self.next_pid + count, dtype=np.int64)
         self.next_pid = max(self.next_pid, int(np.max(ids)) + 1 if count else 0)
-        self.arrays[ID_FIELD][self.n:self.n + count] = ids
-        for name, values in columns.items():
-            self.arrays[name][self.n:self.n + count] = values
-        self.n += count
+        unknown = set(columns) - set(self.arrays)
+        if unknown:
+            raise KeyError(f"no particle field {sorted(unknown)}")
+        start, stop = self.n, self.n + count
+        self.arrays[ID_FIELD][start:stop] = ids
+        for name, values in self.arrays.items():
+            if name in columns:
+                values[start:stop] = columns[name]
+            elif name != ID_FIELD:
+                values[start:stop] = ALLOCATED_VALUE.get(name, 0)
+        self.n = stop
         self.layout += 1
 
     def live(self, name: str) -> np.ndarray:
