@@ -1,8 +1,8 @@
 # Reference profile: the default profile plus T21 at dx = 5 mm (2.8 d50, 10 particles over
 # h_c, 13 900 particles) over 0-70 s, the paper's phase I and its transition at 63-65 s, which
 # Figs. 3-13 then show. dx = 5 mm was chosen as the finest dx whose 0-70 s projected to about
-# 2 hours on 2 threads; measured since: 0-70 s in 2.53 h
-# (docs/benchmarks.md, "Resting sediment"; docs/t21_scour.md, "dx = 5 mm"). Merged over
+# 2 hours on 2 threads; measured since: 0-70 s in 2.53 h with the code of git 1508bde and
+# 1.77 h with that of git 94283af (docs/t21_scour.md, "dx = 5 mm with the present scene"). Merged over
 # config/config.yaml:
 #   snakemake --cores all --configfile config/reference.yaml
 profile: reference
