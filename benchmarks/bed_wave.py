@@ -63,12 +63,11 @@ def column_profiles(snapshot, columns: int, previous=None):
     speed = np.zeros(columns)
     if previous is not None:
         conveyed = np.flatnonzero(sediment & (snapshot["frozen"].values == CONVEYED))
-        earlier = dict(zip(previous["pid"].values, previous["x"].values % LENGTH))
-        pids = snapshot["pid"].values[conveyed]
-        known = np.array([pid in earlier for pid in pids], dtype=bool)
-        if np.any(known):
-            ids = conveyed[known]
-            shift = x[ids] - np.array([earlier[pid] for pid in pids[known]])
+        _, found, before = np.intersect1d(snapshot["pid"].values[conveyed],
+                                          previous["pid"].values, return_indices=True)
+        if found.size:
+            ids = conveyed[found]
+            shift = x[ids] - previous["x"].values[before] % LENGTH
             shift -= LENGTH * np.round(shift / LENGTH)      # across the periodic seam
             elapsed = float(snapshot.attrs["time"]) - float(previous.attrs["time"])
             total = np.bincount(column[ids], weights=shift / elapsed, minlength=columns)

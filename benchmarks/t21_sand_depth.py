@@ -13,26 +13,17 @@ deepest bed is their difference.
 from __future__ import annotations
 
 import argparse
-import json
+from itertools import chain
 
-import h5py
 import numpy as np
 
-from scoursph.io.snapshots import read_snapshot, snapshot_count, snapshot_times, run_attributes
+from scoursph.io.records import read_bed_record
+from scoursph.io.snapshots import read_snapshot, snapshot_times
 from scoursph.post.sand_depth import largest_displacements, sediment_by_id
 
 STRETCHES = {"hole, x = 0-0.3 m": (0.0, 0.3), "sill face, x = 0-0.05 m": (0.0, 0.05),
-             "hole beyond the face, x = 0.05-0.3 m": (0.05, 0.3), "open bed, x = 0.15-1.05 m": (0.15, 1.05),
-             "everywhere": (-np.inf, np.inf)}
-
-
-def lowest_bed(run, x_low: float, x_high: float, until: float) -> float:
-    """The lowest bed level [m] of the bed record over x_low <= x <= x_high, t <= until."""
-    with h5py.File(f"{run}/records.h5", "r") as f:
-        bed = f["bed"]
-        x, t, level = bed["x"][...], bed["time"][...], bed["z_b"][...]
-    columns = (x >= x_low) & (x <= x_high)
-    return float(np.nanmin(level[t <= until][:, columns]))
+             "hole beyond the face, x = 0.05-0.3 m": (0.05, 0.3),
+             "open bed, x = 0.15-1.05 m": (0.15, 1.05), "everywhere": (-np.inf, np.inf)}
 
 
 def main():
@@ -43,13 +34,15 @@ def main():
                         help="displacement thresholds in particle spacings")
     parser.add_argument("--until", type=float, default=np.inf, help="last snapshot time [s]")
     args = parser.parse_args()
-    dx = float(json.loads(run_attributes(args.run)["config"])["resolution"]["dx"])
     times = snapshot_times(args.run)
     count = int(np.searchsorted(times, args.until, side="right"))
-    count = min(count, snapshot_count(args.run))
     first = read_snapshot(args.run, 0)
+    dx = float(first.attrs["dx"])
     _, x0, _ = sediment_by_id(first)
-    z0, largest = largest_displacements(read_snapshot(args.run, i) for i in range(count))
+    z0, largest = largest_displacements(
+        chain([first], (read_snapshot(args.run, i) for i in range(1, count))))
+    bed = read_bed_record(args.run)
+    bed = bed.sel(time=bed.time <= times[count - 1])
     print(f"{args.run}: {count} snapshots to t = {times[count - 1]:.1f} s, dx = {dx * 1e3:g} mm")
     print("| stretch | lowest bed reached [m] | " + " | ".join(
         f"lowest start of sand moved > {t:g} dx [m]" for t in args.thresholds) + " |")
@@ -60,8 +53,8 @@ def main():
         for threshold in args.thresholds:
             moved = inside & (largest > threshold * dx)
             cells.append(f"{z0[moved].min():.3f}" if moved.any() else "-")
-        bed = lowest_bed(args.run, max(low, 0.0), min(high, 1.2), times[count - 1])
-        print(f"| {name} | {bed:.3f} | " + " | ".join(cells) + " |")
+        lowest = float(bed.sel(x=(bed.x >= low) & (bed.x <= high)).min(skipna=True))
+        print(f"| {name} | {lowest:.3f} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

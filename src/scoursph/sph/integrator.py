@@ -64,16 +64,16 @@ def advance_from_step_start(n, fraction_dt, kind, moving_kind, frozen, x, z, u, 
 
 
 @njit(parallel=True, cache=True)
-def hold_entrants(n, kind, moving_kind, fluid_at_rates, frozen, ax, az, drho, xsph_u, xsph_w,
-                  dk, deps, wall_y):
+def hold_entrants(n, kind, moving_kind, fluid_at_rates, ax, az, drho, xsph_u, xsph_w, dk,
+                  deps, wall_y):
     """Zero stage-1 rates for the moving particles that were not moving ones at the last
     evaluation (fluid_at_rates = 0: an inflow particle released since; the lagged
     predictor): velocity, density, k and eps unchanged and the position advanced at the
-    velocity the buffer gave it, as the buffer moved it; not held (frozen 0), and no wall
-    distance (wall_y = 1e300, the eps floor's 'no wall') until stage 2 evaluates it."""
+    velocity the buffer gave it, as the buffer moved it; and no wall distance (wall_y =
+    1e300, the eps floor's 'no wall') until stage 2 evaluates it. (It is not held: ``frozen``
+    starts at 0 for an appended particle and is set for bed sediment only.)"""
     for i in prange(n):
         if kind[i] == moving_kind and fluid_at_rates[i] == 0:
-            frozen[i] = 0
             ax[i] = 0.0
             az[i] = 0.0
             drho[i] = 0.0

@@ -306,9 +306,8 @@ class Model:
         if not self.lagged_predictor or self.evaluations == 0:
             self.evaluate(s)
         else:
-            integrator.hold_entrants(s.n, s.kind, KIND_FLUID, s.fluid_at_rates, s.frozen,
-                                     s.ax, s.az, s.drho, s.xsph_u, s.xsph_w, s.dk, s.deps,
-                                     s.wall_y)
+            integrator.hold_entrants(s.n, s.kind, KIND_FLUID, s.fluid_at_rates, s.ax, s.az,
+                                     s.drho, s.xsph_u, s.xsph_w, s.dk, s.deps, s.wall_y)
 
     def sweep_walls(self, s: ParticleState) -> None:
         """Pressure (Eq. 1) of the moving particles, Adami wall pressures and ghost
