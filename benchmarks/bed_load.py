@@ -205,6 +205,8 @@ def main(argv=None):
                 rows.append({"variant": variant, **measure(run, theta, args.dx, args.window)})
             except (OSError, IndexError) as error:
                 print(f"{run.name}: not measured ({error})")
+    if not rows:
+        raise SystemExit(f"no run was measured: {OUT / 'bed_load.csv'} is left as it was")
     OUT.mkdir(parents=True, exist_ok=True)
     table = merged_table(OUT / "bed_load.csv", rows, ["variant", "dx_m", "theta"])
     table.to_csv(OUT / "bed_load.csv", index=False)
