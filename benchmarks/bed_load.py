@@ -2,7 +2,7 @@
 (mobile-bed issue, section 3).
 
     python benchmarks/bed_load.py [--dx 0.0125] [--theta 0.02 0.05 0.1 0.2 0.4]
-        [--variant paper] [--end-time 40] [--window 15] [--measure-only]
+        [--variant paper] [--end-time 40] [--window 15] [--until T] [--measure-only]
 
 config/scenes/channel_sand_bed.yaml (water 0.1 m deep over 0.05 m of the paper's sand:
 d50 = 1.8 mm, grains 2650 kg/m^3, porosity 0.4, chi = 10 Pa, phi = 41 deg, eta_max = 0.01
@@ -11,7 +11,8 @@ slope set for each Shields number theta = rho_w g h S / ((rho_s - rho_w) g d50).
 (``VARIANTS``) change only the choices the paper leaves open: the freezing rule, the
 pressure of Eq. 4 and the viscosity of a water-sand pair. One run per (variant, theta), one
 thread, run directories under results/verification/bed_load/. Measured with
-``scoursph.post.channel`` over the last ``--window`` seconds: the grain volume flux per unit width q_s [m^2/s] from the particles'
+``scoursph.post.channel`` over the last ``--window`` seconds (up to ``--until`` if
+given: a window before the bed broke up): the grain volume flux per unit width q_s [m^2/s] from the particles'
 displacements between consecutive snapshots (``sediment_flux``; (1 - n) times the bulk
 volume), also from the snapshots' velocities as a check; q_* = q_s / sqrt((s - 1) g d50^3)
 against Wong & Parker (2006) 3.97 (theta - 0.0495)^1.5 and Meyer-Peter & Mueller (1948)
@@ -118,8 +119,8 @@ VARIANTS = {
 }
 
 
-def measure(run, theta: float, dx: float, window: float) -> dict:
-    snaps = window_snapshots(run, window)
+def measure(run, theta: float, dx: float, window: float, until: float | None = None) -> dict:
+    snaps = window_snapshots(run, window, until)
     fluxes = [channel.sediment_flux(a, b, LENGTH, POROSITY) for a, b in zip(snaps[:-1], snaps[1:])]
     q_s = float(np.mean(fluxes))
     q_velocity = float(np.mean([channel.band_mean([s], lambda t: t.u.values,
@@ -191,6 +192,9 @@ def main(argv=None):
     parser.add_argument("--window", type=float, default=15.0)
     parser.add_argument("--interval", type=float, default=0.1,
                         help="snapshot interval [s]: sand must move < L/2 = 0.2 m in it")
+    parser.add_argument("--until", type=float, default=None,
+                        help="end of the measuring window [s] (default: the last snapshot), "
+                             "for a window before the bed broke up")
     parser.add_argument("--measure-only", action="store_true")
     args = parser.parse_args(argv)
     rows = []
@@ -202,7 +206,7 @@ def main(argv=None):
                          flow_settings(theta, args.dx, args.end_time, args.interval)
                          + ["output.log_every=2000"] + VARIANTS[variant], water_block=1)
             try:
-                rows.append({"variant": variant, **measure(run, theta, args.dx, args.window)})
+                rows.append({"variant": variant, **measure(run, theta, args.dx, args.window, args.until)})
             except (OSError, IndexError) as error:
                 print(f"{run.name}: not measured ({error})")
     if not rows:

@@ -176,10 +176,13 @@ def merged_table(path: Path, rows: list, keys: list) -> pd.DataFrame:
     return table.sort_values(keys, kind="stable", ignore_index=True)
 
 
-def window_snapshots(run: Path, window: float) -> list:
+def window_snapshots(run: Path, window: float, until: float | None = None) -> list:
+    """The snapshots of the last ``window`` seconds [s] up to ``until`` [s] (default: the
+    last snapshot), so that a window can end before a run's bed broke up."""
     times = snapshot_times(run)
+    end = times[-1] if until is None else min(until, times[-1])
     return [read_snapshot(run, k) for k in range(snapshot_count(run))
-            if times[k] >= times[-1] - window - 1e-3]
+            if end - window - 1e-3 <= times[k] <= end + 1e-3]
 
 
 def measure(run: Path, slope: float, dx: float, window: float, sand: bool) -> dict:
