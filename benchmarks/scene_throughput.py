@@ -3,7 +3,7 @@ default profile's and the paper's dx, on 1 and 2 threads.
 
     python benchmarks/scene_throughput.py [--cases sill_default t21_default ...]
         [--rounds 3] [--threads 1 2] [--profile] [--baseline-src DIR]
-        [--current-set KEY=VALUE ...]
+        [--current-set KEY=VALUE ...] [--timed-window SECONDS]
 
 For each case the scene first runs from its initial state for its development time (the
 flow through the buffers established, the Verlet list rebuilt at the rate of moving flow);
@@ -120,12 +120,16 @@ def main():
     parser.add_argument("--baseline-src", type=Path)
     parser.add_argument("--output", default="scene_throughput")
     parser.add_argument("--current-set", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--timed-window", type=float, default=None, metavar="SECONDS",
+                        help="simulated time [s] of the timed window for every case, in place "
+                             "of the case's own (a longer window averages the machine's noise)")
     args = parser.parse_args()
     codes = [("current", None)] + ([("baseline", args.baseline_src)] if args.baseline_src
                                    else [])
     rows = []
     for case in args.cases:
         scene, dx, develop_s, window_s = CASES[case]
+        window_s = args.timed_window or window_s
         state = developed_state(case)
         for round_ in range(args.rounds):
             for threads in args.threads:
