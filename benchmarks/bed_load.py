@@ -206,7 +206,8 @@ def main(argv=None):
                          flow_settings(theta, args.dx, args.end_time, args.interval)
                          + ["output.log_every=2000"] + VARIANTS[variant], water_block=1)
             try:
-                rows.append({"variant": variant, **measure(run, theta, args.dx, args.window, args.until)})
+                rows.append({"variant": variant,
+                             **measure(run, theta, args.dx, args.window, args.until)})
             except (OSError, IndexError) as error:
                 print(f"{run.name}: not measured ({error})")
     if not rows:

@@ -124,6 +124,8 @@ def main():
                         help="simulated time [s] of the timed window for every case, in place "
                              "of the case's own (a longer window averages the machine's noise)")
     args = parser.parse_args()
+    if args.timed_window is not None and args.timed_window <= 0:
+        parser.error(f"--timed-window must be a positive time in seconds, not {args.timed_window}")
     codes = [("current", None)] + ([("baseline", args.baseline_src)] if args.baseline_src
                                    else [])
     rows = []
