@@ -23,6 +23,7 @@ yield stress (the SPH pressure less a hydrostatic pore pressure under the unifor
 the CSV only, as it scatters with the pressure noise).
 Writes results/verification/bed_load.csv, bed_load.md (the table for docs) and bed_load.png:
 the rows of this call replace those of the same variant, dx and theta, the others stay.
+The CSV also gives when the bed broke up (``bed_break_up``, from log.jsonl).
 """
 import argparse
 import math
@@ -36,6 +37,7 @@ import pandas as pd
 
 from channel_flow import (D50, DEPTH, G, LENGTH, OUT, POROSITY, RHO_BED, RHO_S, RHO_W,
                           flow_settings, merged_table, run_case, window_snapshots)
+from scoursph.io.runlog import read_log
 from scoursph.post import channel
 
 # the paper's choices: the arithmetic pair of Eq. 2, freezing above c2 by the strain rate
@@ -119,6 +121,21 @@ VARIANTS = {
 }
 
 
+def bed_break_up(run) -> tuple[float, float]:
+    """When the bed broke up [s]: the last log record in which every bed particle is still
+    held or conveyed (n_frozen + n_conveyed as in the first record) and the first in which
+    fewer are, the others freed to move by Eqs. 4-6; (last record's time, nan) if it never
+    broke up. The top row switching between held and conveyed near the threshold is not a
+    break-up."""
+    log = read_log(run).dropna(subset=["n_frozen", "n_conveyed"])
+    bound = log["n_frozen"] + log["n_conveyed"]
+    broken = np.flatnonzero(bound.values < bound.values[0])
+    if broken.size == 0:
+        return float(log["t"].iloc[-1]), math.nan
+    first = broken[0]
+    return float(log["t"].iloc[max(first - 1, 0)]), float(log["t"].iloc[first])
+
+
 def measure(run, theta: float, dx: float, window: float, until: float | None = None) -> dict:
     snaps = window_snapshots(run, window, until)
     fluxes = [channel.sediment_flux(a, b, LENGTH, POROSITY) for a, b in zip(snaps[:-1], snaps[1:])]
@@ -132,6 +149,7 @@ def measure(run, theta: float, dx: float, window: float, until: float | None = N
     top = (-dx, 0.0)
     return {"theta": theta, "dx_m": dx,
             "window_s": f"{snaps[0].attrs['time']:.0f}-{snaps[-1].attrs['time']:.0f}",
+            **dict(zip(["bed_intact_until_s", "bed_broke_up_at_s"], bed_break_up(run))),
             "q_s_m2_s": q_s, "q_s_from_velocity_m2_s": q_velocity, "q_star": q_star,
             "q_star_wong_parker": wong_parker,
             "q_star_mpm": float(channel.meyer_peter_mueller(theta)),
