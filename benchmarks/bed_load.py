@@ -3,6 +3,7 @@
 
     python benchmarks/bed_load.py [--dx 0.0125] [--theta 0.02 0.05 0.1 0.2 0.4]
         [--variant paper] [--end-time 40] [--window 15] [--until T] [--measure-only]
+        [--set KEY=VALUE ... --tag _NAME]
 
 config/scenes/channel_sand_bed.yaml (water 0.1 m deep over 0.05 m of the paper's sand:
 d50 = 1.8 mm, grains 2650 kg/m^3, porosity 0.4, chi = 10 Pa, phi = 41 deg, eta_max = 0.01
@@ -214,17 +215,28 @@ def main(argv=None):
                         help="end of the measuring window [s] (default: the last snapshot), "
                              "for a window before the bed broke up")
     parser.add_argument("--measure-only", action="store_true")
+    parser.add_argument("--set", dest="extra", action="append", default=[], metavar="KEY=VALUE",
+                        help="a scene setting added to the variant's (repeatable; a probe: "
+                             "name it with --tag)")
+    parser.add_argument("--tag", default="",
+                        help="appended to the variant's name in the run directory and the "
+                             "table, for a run with --set")
     args = parser.parse_args(argv)
+    if args.extra and not args.tag:
+        parser.error("--set needs a --tag, so that the probe's run does not overwrite the "
+                     "variant's")
     rows = []
     for variant in args.variant:
         for theta in args.theta:
-            run = OUT / "bed_load" / f"{variant}_dx{args.dx * 1000:g}mm_theta{theta:g}"
+            name = variant + args.tag
+            run = OUT / "bed_load" / f"{name}_dx{args.dx * 1000:g}mm_theta{theta:g}"
             if not args.measure_only:
                 run_case("channel_sand_bed.yaml", run,
                          flow_settings(theta, args.dx, args.end_time, args.interval)
-                         + ["output.log_every=2000"] + VARIANTS[variant], water_block=1)
+                         + ["output.log_every=2000"] + VARIANTS[variant] + args.extra,
+                         water_block=1)
             try:
-                rows.append({"variant": variant,
+                rows.append({"variant": name,
                              **measure(run, theta, args.dx, args.window, args.until)})
             except (OSError, IndexError) as error:
                 print(f"{run.name}: not measured ({error})")
