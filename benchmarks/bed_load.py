@@ -108,6 +108,10 @@ VARIANTS = {
     # bed_tangent, sph/bed_load.py)
     "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_tangent": T21_SET
     + ["materials.sand.conveyed_path=bed_tangent"],
+    # ... with the lagged predictor and the conveyed path on the tangent of the bed beneath
+    # the released row (materials.sand.conveyed_path = held_bed_tangent, sph/bed_load.py)
+    "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_lagged_held_tangent": T21_SET
+    + ["numerics.integrator=lagged_predictor", "materials.sand.conveyed_path=held_bed_tangent"],
     # the set of t21_scour.yaml with the conveyed particles showing their neighbours the
     # conveying velocity (materials.sand.conveyed_velocity = conveying, sph/bed_load.py)
     "multiphase_relaxed_bed_load_bed_continuity_spreading_contact_conveying": T21_SET

@@ -3,7 +3,7 @@ sph/bed_interface.py): the bed normal of a flat frozen lattice, and a water latt
 over it without divergence (a uniform slide has none in the continuum)."""
 import numpy as np
 
-from scoursph.sph.bed_interface import bed_normals
+from scoursph.sph.bed_interface import bed_normals, normals_of_the_bed_beneath
 from scoursph.sph.forces import force_sweep, normal_relative_velocity
 from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table,
                                      build_neighbour_list)
@@ -84,6 +84,37 @@ def test_the_flat_held_bed_has_the_upward_normal_where_water_lies_within_2h():
     frozen[:] = 0
     normal_x, normal_z = normals(x, z, phase, frozen, nb, cnt)
     assert np.all(normal_x == 0.0) and np.all(normal_z == 0.0)
+
+
+def test_the_bed_beneath_a_released_row_keeps_its_normal_whatever_the_row_spacing():
+    # conveyed_path: held_bed_tangent. The top sand row released (frozen = 0) and its
+    # particles moved along x by up to 0.3 dx in a wave: bed_normals, which counts the row
+    # among the held particles once it is conveyed (frozen = 2), tilts with the spacing by
+    # more than 0.05; the normal of the bed beneath, from the held rows and walls alone,
+    # tilts only with the particle's own place over the held lattice: exactly (0, 1) over a
+    # lattice column, and by under 1e-3 elsewhere (the lattice's ripple; 4.7e-4 at 0.3 dx).
+    x, z, phase, frozen, nb, cnt = sand_under_water()
+    top_row = (phase == SAND) & (z > 0.11)
+    x = x.copy()
+    offset = 0.3 * DX * np.sin(2 * np.pi * (x - 0.5 * DX) / (8 * DX))
+    x[top_row] += offset[top_row]
+    n = len(x)
+    marked = top_row.astype(np.int8)
+    interior = top_row & (x > 4 * DX) & (x < 20 * DX)
+    frozen[top_row] = 2                                  # conveyed: among the held bed
+    tilted_x, _ = normals(x, z, phase, frozen, nb, cnt)
+    assert np.max(np.abs(tilted_x[interior])) > 0.05
+    frozen[top_row] = 0                                  # released, before it is conveyed
+    normal_x, normal_z = np.full(n, np.nan), np.full(n, np.nan)
+    normals_of_the_bed_beneath(n, marked, x, z, frozen, nb, cnt, cnt, H, 0.0, normal_x,
+                               normal_z)
+    on_column = interior & (np.abs(offset) < 1e-12)
+    assert on_column.sum() == 4
+    assert np.all(np.abs(normal_x[on_column]) < 1e-12)
+    assert np.all(np.abs(normal_z[on_column] - 1.0) < 1e-12)
+    assert np.max(np.abs(normal_x[interior])) < 1e-3
+    # only the marked particles take one
+    assert np.all(normal_x[~top_row] == 0.0) and np.all(normal_z[~top_row] == 0.0)
 
 
 def test_water_sliding_over_the_held_bed_sees_no_divergence():

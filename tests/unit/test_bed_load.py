@@ -179,12 +179,13 @@ def test_conveyed_particles_move_at_their_speed_and_wrap_the_period():
         assert np.array_equal(u, expected_u) and np.array_equal(w, expected_w)
 
 
-def test_the_conveying_velocity_without_bed_load_is_refused():
-    with pytest.raises(SceneError, match=r"'materials\.sand\.conveyed_velocity' = 'conveying' "
+@pytest.mark.parametrize("key, value", [("conveyed_velocity", "conveying"),
+                                        ("conveyed_path", "held_bed_tangent")])
+def test_the_conveyed_row_options_without_bed_load_are_refused(key, value):
+    with pytest.raises(SceneError, match=rf"'materials\.sand\.{key}' = '{value}' "
                                          r"needs 'materials\.sand\.surface_transport' = "
                                          r"'bed_load'"):
-        load_scene(SCENES / "sediment_bed_still_water.yaml",
-                   ["materials.sand.conveyed_velocity=conveying"])
+        load_scene(SCENES / "sediment_bed_still_water.yaml", [f"materials.sand.{key}={value}"])
 
 
 def test_bed_load_without_the_shields_test_is_refused():
@@ -291,3 +292,31 @@ def test_the_bed_normal_options_without_the_bed_normals_are_refused(setting, key
     with pytest.raises(SceneError, match=key + r".*'numerics\.bed_continuity' = 'normal'"):
         load_scene(SCENES / "t21_scour.yaml", [setting, "materials.sand.conveyed_spreading=0",
                                                "numerics.bed_continuity=full"])
+
+
+def test_the_conveyed_path_follows_the_flat_bed_beneath_the_row_in_the_channel():
+    # conveyed_path: held_bed_tangent in the periodic channel at theta = 0.1 (dx = 12.5 mm,
+    # T21's bed set): the normals of the bed beneath the conveyed row are the flat bed's,
+    # (0, 1) within the held lattice's ripple of 1e-4 (3.4e-5 here after 40 steps), and the
+    # row moves along x within the same 1e-4 (|w_b| <= 1e-4 u_b), where along the water's
+    # direction (conveyed_path: flow) it moves up or down with it (|w_b| / u_b up to 1.5e-3).
+    from scoursph.run import prepare
+    settings = ["numerics.bed_roughness=0.0045", "numerics.pair_contact=0.01",
+                "numerics.pressure_term=colagrossi_landrini", "numerics.continuity=volume",
+                "numerics.bed_continuity=normal", "materials.sand.freeze_flow_test=shields",
+                "materials.sand.density_rule=summation",
+                "materials.sand.density_relaxation_time=1.0",
+                "materials.sand.surface_transport=bed_load",
+                "materials.sand.conveyed_spreading=16", "materials.sand.static_test=bed_contact",
+                "materials.sand.conveyed_path=held_bed_tangent"]
+    state, model = prepare(load_scene(SCENES / "channel_sand_bed.yaml", settings))
+    model.evaluate(state)
+    for _ in range(40):
+        model.step(state)
+    conveyed = state.frozen[:state.n] == bed_load.CONVEYED
+    assert conveyed.sum() == 32                      # the whole top row of the 0.4 m channel
+    granular = next(c for c in model.components if hasattr(c, "path_normals"))
+    normal_x, normal_z = (a[:state.n][conveyed] for a in granular.path_normals)
+    assert np.max(np.abs(normal_x)) < 1e-4 and np.min(normal_z) > 1.0 - 1e-8
+    u_b, w_b = state.convey_u[:state.n][conveyed], state.convey_w[:state.n][conveyed]
+    assert np.all(u_b > 0.0) and np.all(np.abs(w_b) <= 1e-4 * u_b)

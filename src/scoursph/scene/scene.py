@@ -258,6 +258,10 @@ def _check_consistency(config: dict) -> None:
                                f"'materials.{name}.surface_transport' = 'bed_load'", bed_load,
                                bed_normals, "it projects the path on the tangent of the held "
                                             "bed's normals")
+        if material["conveyed_path"] == "held_bed_tangent" and not bed_load:
+            raise SceneError(f"'materials.{name}.conveyed_path' = 'held_bed_tangent' needs "
+                             f"'materials.{name}.surface_transport' = 'bed_load' (only the "
+                             f"bed-load surface conveys particles)")
         if material["saturation_length"] > 0 and not bed_load:
             raise SceneError(f"'materials.{name}.saturation_length' > 0 needs "
                              f"'materials.{name}.surface_transport' = 'bed_load' (it relaxes "

@@ -96,12 +96,17 @@ MATERIAL = {
                                               "the sediment neighbours in its own row, so "
                                               "that the row keeps its spacing "
                                               "(sph/bed_load.py; not in the paper; 0 = off)"},
-        "conveyed_path": {"enum": ["flow", "bed_tangent"], "default": "flow",
+        "conveyed_path": {"enum": ["flow", "bed_tangent", "held_bed_tangent"],
+                          "default": "flow",
                           "description": "the path of a conveyed particle (surface_transport: "
                                          "bed_load): the water's near-bed direction (flow), "
-                                         "or its projection on the held bed's tangent "
-                                         "(bed_tangent, sph/bed_load.py; not in the paper; "
-                                         "needs numerics.bed_continuity: normal)"},
+                                         "its projection on the tangent of the held bed's "
+                                         "normals, the conveyed row among them (bed_tangent; "
+                                         "needs numerics.bed_continuity: normal), or on the "
+                                         "tangent of the bed beneath the released row, from "
+                                         "the held particles and walls alone "
+                                         "(held_bed_tangent); sph/bed_load.py, not in the "
+                                         "paper"},
         "saturation_length": {"type": "number", "minimum": 0.0, "default": 0.0,
                               "description": "L [m] over which the conveyed row's bed-load "
                                              "flux relaxes along the bed towards the law's "

@@ -54,6 +54,27 @@ def water_within_support(i, x, z, phase, frozen, water_phase, neighbours, moving
     return False
 
 
+@njit(inline="always", cache=True)
+def held_neighbour_normal(i, x, z, frozen, neighbours, moving_count, count, h, period_x):
+    """(n_x, n_z): the unit outward normal sum_k (x_i - x_k) W_ik / |...| over the held
+    neighbours k of particle i (frozen != 0) and its wall neighbours; (0, 0) if they sum to
+    nothing."""
+    sum_x = 0.0
+    sum_z = 0.0
+    for m in range(count[i]):
+        j = neighbours[i, m]
+        if m < moving_count[i] and frozen[j] == 0:       # not held
+            continue
+        dx, dz = pair_offset(x, z, i, j, period_x)        # x_s - x_k
+        weight = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
+        sum_x += dx * weight
+        sum_z += dz * weight
+    norm = (sum_x * sum_x + sum_z * sum_z) ** 0.5
+    if norm > 0.0:
+        return sum_x / norm, sum_z / norm
+    return 0.0, 0.0
+
+
 @njit(parallel=True, cache=True)
 def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_count, count, h,
                 period_x, normal_x, normal_z):
@@ -69,17 +90,22 @@ def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_cou
         if frozen[i] == 0 or not water_within_support(i, x, z, phase, frozen, water_phase,
                                                       neighbours, moving_count, h, period_x):
             continue
-        sum_x = 0.0
-        sum_z = 0.0
-        for m in range(count[i]):
-            j = neighbours[i, m]
-            if m < moving_count[i] and frozen[j] == 0:       # not held
-                continue
-            dx, dz = pair_offset(x, z, i, j, period_x)        # x_s - x_k
-            weight = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
-            sum_x += dx * weight
-            sum_z += dz * weight
-        norm = (sum_x * sum_x + sum_z * sum_z) ** 0.5
-        if norm > 0.0:
-            normal_x[i] = sum_x / norm
-            normal_z[i] = sum_z / norm
+        normal_x[i], normal_z[i] = held_neighbour_normal(i, x, z, frozen, neighbours,
+                                                         moving_count, count, h, period_x)
+
+
+@njit(parallel=True, cache=True)
+def normals_of_the_bed_beneath(n, marked, x, z, frozen, neighbours, moving_count, count, h,
+                               period_x, normal_x, normal_z):
+    """The unit outward normal [-] of the held bed beneath each marked particle (marked = 1:
+    the wet surface layer of ``rheology.held_by_water_stress``), from its held neighbours
+    (frozen != 0) and walls alone; zero for the others. Called between the freezing rule and
+    the conveying of ``bed_load`` (``materials.<sand>.conveyed_path: held_bed_tangent``),
+    when the surface particles that the Shields test released are not held (frozen = 0): the
+    normal is that of the bed they rest on, which their own arrangement does not tilt."""
+    for i in prange(n):
+        normal_x[i] = 0.0
+        normal_z[i] = 0.0
+        if marked[i] == 1:
+            normal_x[i], normal_z[i] = held_neighbour_normal(i, x, z, frozen, neighbours,
+                                                             moving_count, count, h, period_x)

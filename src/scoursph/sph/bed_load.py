@@ -60,11 +60,16 @@ overhang. Measured (same section): with L = 10.5 mm the 12.5 mm channel is uncha
 5 mm one still breaks up at theta = 0.4, 0.8 s later; no scene takes it.
 
 **The conveyed path** (``materials.<sand>.conveyed_path``, not in the paper): along the water's
-direction e itself (``flow``), or along its projection on the bed's tangent (``bed_tangent``,
-e - (e . n) n normalised, n the outward bed normal of ``bed_interface.bed_normals``; needs
-``numerics.bed_continuity: normal``): a row of grains rolling and sliding on the bed stays on
+direction e itself (``flow``), or along its projection on a bed's tangent, e - (e . n) n
+normalised, n an outward bed normal: a row of grains rolling and sliding on the bed stays on
 it, where the water's vertical velocity over the discrete bed would move it into the held
-rows or off them (docs/granular.md, "The conveyed path").
+rows or off them (docs/granular.md, "The conveyed path"). With ``bed_tangent`` n is that of
+``bed_interface.bed_normals`` (needs ``numerics.bed_continuity: normal``), summed over the
+held particles, the conveyed row among them, so that the row's own spacing tilts it; with
+``held_bed_tangent`` n is that of the bed beneath the released row,
+``bed_interface.normals_of_the_bed_beneath``, from the held particles and walls alone: on a
+flat held bed the path is horizontal whatever the row's arrangement (docs/granular.md, "The
+conveyed row's height: the path on the bed beneath it").
 
 **Spreading of the conveyed row** (``materials.<sand>.conveyed_spreading`` = A [-], 0 = off;
 not in the paper). A conveyed particle's speed follows the water's stress on it, and that stress
@@ -121,7 +126,8 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
     released (flow_stress > critical_stress) and the water moves (|(flow_u, flow_w)| > 0): with
     e = (flow_u, flow_w) / |(flow_u, flow_w)|, conveyed (frozen = 2) at u_b e [m/s] if
     |a . e| <= static_limit [m/s^2], else free (frozen = 0, Eqs. 4-6). With a bed normal n
-    (normal_x, normal_z; ``conveyed_path: bed_tangent``, zero otherwise) e is first projected
+    (normal_x, normal_z; ``conveyed_path: bed_tangent`` or ``held_bed_tangent``, zero
+    otherwise) e is first projected
     on the bed's tangent, e - (e . n) n, and normalised; a particle whose water moves along n
     alone keeps the freezing rule's state. Module docstring;
     stress_to_shields = 1 / ((rho_s - rho_w) |g| d50) [1/Pa], speed_scale = sqrt((s - 1) |g|

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from . import bed_load, rheology
+from . import bed_interface, bed_load, rheology
 from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure, column_count)
@@ -99,8 +99,11 @@ class GranularPhase:
         self.relaxed_number = np.zeros(0)
         # conveyed_velocity: conveying shows the neighbours a conveyed particle's u_b
         self.carry_conveying_velocity = int(prm["conveyed_velocity"] == "conveying")
-        # conveyed_path: bed_tangent projects the conveyed row's path on the held bed's tangent
-        self.tangent_path = prm["conveyed_path"] == "bed_tangent"
+        # conveyed_path: bed_tangent projects the conveyed row's path on the tangent of the
+        # held bed's normals (the conveyed row among them); held_bed_tangent on that of the
+        # bed beneath the released row (bed_interface.normals_of_the_bed_beneath)
+        self.conveyed_path = prm["conveyed_path"]
+        self.path_normals = (np.zeros(0), np.zeros(0))
         self.no_normal = np.zeros(0)
         # 1 / ((rho_s - rho_w) |g| d50): the Shields number per Pa of the water's stress (0
         # without gravity, where no grain has a weight to lift)
@@ -280,7 +283,7 @@ class GranularPhase:
                 n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale,
-                *self._normals_if(self.tangent_path, model), s.frozen, s.convey_u,
+                *self._path_normals(model, s), s.frozen, s.convey_u,
                 s.convey_w, self._relaxed_number(model, s))
             if self.conveyed_spreading > 0.0:
                 bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
@@ -302,6 +305,22 @@ class GranularPhase:
             coefficient, critical_shields, model.grid.x_min, model.dx, self.saturation_length,
             model.period_x, *self.saturation_bins, self.relaxed_number)
         return self.relaxed_number
+
+    def _path_normals(self, model, s):
+        """The normals whose tangent a conveyed particle's path follows (``bed_load``,
+        ``materials.<sand>.conveyed_path``): none (flow), the held bed's of this evaluation
+        (bed_tangent), or those of the bed beneath the wet surface layer, taken now, after the
+        freezing rule and before the conveying (held_bed_tangent)."""
+        if self.conveyed_path == "flow":
+            return self.no_normal, self.no_normal
+        if self.conveyed_path == "bed_tangent":
+            return model.bed_normals
+        if self.path_normals[0].size < s.capacity:
+            self.path_normals = (np.zeros(s.capacity), np.zeros(s.capacity))
+        bed_interface.normals_of_the_bed_beneath(
+            s.n, self.wet_surface, s.x, s.z, s.frozen, model.neighbours, model.moving_count,
+            model.count, model.h, model.period_x, *self.path_normals)
+        return self.path_normals
 
     def _normals_if(self, wanted: bool, model):
         """The held bed's normals (normal_x, normal_z) where an option reads them, else a zero
