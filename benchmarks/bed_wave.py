@@ -23,7 +23,10 @@ against t on a log axis, the phase lead, eta(x) at a few times), and prints, per
 growth rate [1/s] fitted to log |eta_m| over the snapshots where it exceeds 0.05 dx, the
 median phase lead and the median crest speed over those snapshots; and the growth rate of
 the conveyed speed's mode |u_m| fitted from where it exceeds 1e-12 m/s (round-off of a
-uniform row), with its last phase lead and amplitude. A held bed does not move: there the
+uniform row), with its last phase lead and amplitude, and the median lead of that speed and
+of the conveyed row's height over the row's number density (the row bunches where its speed
+peaks upstream of a dense stretch, a lead between 0 and 180 deg: by the row's continuity its
+density mode grows at k |u_m / n_m| sin(lead)). A held bed does not move: there the
 bed level's modes stay at round-off and the speed's modes carry the instability.
 """
 import argparse
@@ -77,6 +80,28 @@ def column_profiles(snapshot, columns: int, previous=None):
     return eta - eta.mean(), speed
 
 
+def row_modes(snapshot, modes: list) -> tuple:
+    """(density, height): for each mode m the conveyed row's number density mode
+    (2 / N) sum_j exp(-i k x_j) [-] (relative to the row's mean number density) and its height
+    mode (2 / N) sum_j (z_j - mean z) exp(-i k x_j) [m], k = 2 pi m / LENGTH, over its N
+    particles, from their own positions (a column count cannot resolve a spacing change of
+    round-off size); zeros without a conveyed particle."""
+    conveyed = ((snapshot["phase"].values == PHASE_SEDIMENT)
+                & (snapshot["frozen"].values == CONVEYED))
+    x = snapshot["x"].values[conveyed] % LENGTH
+    z = snapshot["z"].values[conveyed]
+    if x.size == 0:
+        return np.zeros(len(modes), complex), np.zeros(len(modes), complex)
+    phases = np.exp(-2j * np.pi * np.outer(modes, x) / LENGTH)
+    return (phases.sum(axis=1) * 2.0 / x.size,
+            (phases * (z - z.mean())).sum(axis=1) * 2.0 / x.size)
+
+
+def lead(a, b) -> float:
+    """arg(a) - arg(b) [deg] within (-180, 180]."""
+    return float((np.degrees(np.angle(a) - np.angle(b)) + 180.0) % 360.0 - 180.0)
+
+
 def wave_table(run: Path, dx: float, until: float, modes: list):
     """(the table of modes, one row per snapshot and mode; {t [s]: eta(x) [m]} of every
     snapshot read), reading each snapshot once."""
@@ -94,13 +119,17 @@ def wave_table(run: Path, dx: float, until: float, modes: list):
         previous = snapshot
         eta_modes = np.fft.rfft(eta) / columns * 2.0
         speed_modes = np.fft.rfft(speed - speed.mean()) / columns * 2.0
-        for m in modes:
-            lead = np.degrees(np.angle(speed_modes[m]) - np.angle(eta_modes[m]))
+        density_modes, height_modes = row_modes(snapshot, modes)
+        for m, density, height in zip(modes, density_modes, height_modes):
             rows.append({"t_s": time, "mode": m, "wavelength_m": LENGTH / m,
                          "eta_amplitude_m": float(abs(eta_modes[m])),
                          "eta_phase_rad": float(np.angle(eta_modes[m])),
                          "speed_amplitude_m_s": float(abs(speed_modes[m])),
-                         "speed_lead_deg": float((lead + 180.0) % 360.0 - 180.0)})
+                         "speed_lead_deg": lead(speed_modes[m], eta_modes[m]),
+                         "row_density_amplitude": float(abs(density)),
+                         "row_height_amplitude_m": float(abs(height)),
+                         "speed_lead_over_density_deg": lead(speed_modes[m], density),
+                         "height_lead_over_density_deg": lead(height, density)})
     table = pd.DataFrame(rows)
     # crest speed: a crest at x_c has phase -2 pi m x_c / L, so dx_c/dt = -L/(2 pi m) dphi/dt
     table["crest_speed_m_s"] = np.nan
@@ -124,6 +153,12 @@ def summarise(table: pd.DataFrame, dx: float) -> pd.DataFrame:
         rows.append({"mode": m, "wavelength_m": LENGTH / m, "snapshots_above_0.05dx": len(grown),
                      "growth_rate_1_s": rate, "speed_growth_rate_1_s": speed_rate,
                      "speed_lead_deg_last": float(rising["speed_lead_deg"].iloc[-1]) if len(rising) else np.nan,
+                     # the conveyed row's spacing: the speed's and the height's phase against
+                     # its number density, median over the snapshots above round-off
+                     "median_speed_lead_over_density_deg":
+                         float(rising["speed_lead_over_density_deg"].median()) if len(rising) else np.nan,
+                     "median_height_lead_over_density_deg":
+                         float(rising["height_lead_over_density_deg"].median()) if len(rising) else np.nan,
                      "speed_amplitude_last_m_s": float(part["speed_amplitude_m_s"].iloc[-1]),
                      "median_speed_lead_deg": float(grown["speed_lead_deg"].median()) if len(grown) else np.nan,
                      "median_crest_speed_m_s": float(grown["crest_speed_m_s"].median()) if len(grown) else np.nan,
