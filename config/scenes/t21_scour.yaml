@@ -50,6 +50,12 @@ materials:
   # below carry (static_test: bed_contact, sph/rheology.py): with the whole |a| the channel's
   # bed broke up near the threshold, theta = 0.05, at 23 s (docs/granular.md, "The static test
   # at the bed surface").
+  # The conveyed row slides along the tangent of the held bed beneath it (conveyed_path:
+  # held_bed_tangent, sph/bed_load.py): along the water's near-bed direction its height
+  # followed the water and its spacing, and a wave grew from the start at every dx (0.42 /
+  # 0.69 / 4.2 per s at 12.5 / 10 / 5 mm, theta = 0.4); with it that wave is gone and the
+  # channel's bed holds 68 / 65 / >= 15 s instead of 58 / 36 / 4.5 s (docs/granular.md,
+  # "What carries the wave"). The water's path: --set materials.sand.conveyed_path=flow.
   # The paper's form: --set materials.sand.surface_transport=creep.
   # The scene before them: --set materials.sand.yield_pressure=effective
   #   --set materials.sand.surface_transport=creep --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
@@ -57,7 +63,7 @@ materials:
   #   --set numerics.density_diffusion_interface=own_reference --set numerics.interface_viscosity=arithmetic
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
   #   --set numerics.bed_continuity=full --set materials.sand.conveyed_spreading=0
-  #   --set materials.sand.static_test=magnitude
+  #   --set materials.sand.static_test=magnitude --set materials.sand.conveyed_path=flow
   #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
   #   --set inflow.0.regulation=none --set outflow.0.velocity=zero_gradient
   #   --set outflow.0.velocity_profile=depth_mean
@@ -70,7 +76,7 @@ materials:
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
          yield_pressure: bed_depth, freeze_flow_test: shields, density_rule: summation,
          density_relaxation_time: 1.0, skip_resting: true, surface_transport: bed_load,
-         conveyed_spreading: 16.0, static_test: bed_contact}
+         conveyed_spreading: 16.0, static_test: bed_contact, conveyed_path: held_bed_tangent}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
