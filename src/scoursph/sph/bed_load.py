@@ -68,8 +68,9 @@ rows or off them (docs/granular.md, "The conveyed path"). With ``bed_tangent`` n
 held particles, the conveyed row among them, so that the row's own spacing tilts it; with
 ``held_bed_tangent`` n is that of the bed beneath the released row,
 ``bed_interface.normals_of_the_bed_beneath``, from the held particles and walls alone: on a
-flat held bed the path is horizontal whatever the row's arrangement (docs/granular.md, "The
-conveyed row's height: the path on the bed beneath it").
+flat held bed the path is horizontal whatever the row's arrangement, and the wave that the
+water's path grew in the periodic channel from the start is gone (docs/granular.md, "What
+carries the wave").
 
 **Spreading of the conveyed row** (``materials.<sand>.conveyed_spreading`` = A [-], 0 = off;
 not in the paper). A conveyed particle's speed follows the water's stress on it, and that stress
