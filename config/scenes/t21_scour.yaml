@@ -54,7 +54,7 @@ materials:
   # held_bed_tangent, sph/bed_load.py): along the water's near-bed direction its height
   # followed the water and its spacing, and a wave grew from the start at every dx (0.42 /
   # 0.69 / 4.2 per s at 12.5 / 10 / 5 mm, theta = 0.4); with it that wave is gone and the
-  # channel's bed holds 68 / 65 / >= 15 s instead of 58 / 36 / 4.5 s (docs/granular.md,
+  # channel's bed holds 68 / 65 / 50 s instead of 58 / 36 / 4.5 s (docs/granular.md,
   # "What carries the wave"). The water's path: --set materials.sand.conveyed_path=flow.
   # The paper's form: --set materials.sand.surface_transport=creep.
   # The scene before them: --set materials.sand.yield_pressure=effective
