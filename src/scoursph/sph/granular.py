@@ -311,10 +311,8 @@ class GranularPhase:
         ``materials.<sand>.conveyed_path``): none (flow), the held bed's of this evaluation
         (bed_tangent), or those of the bed beneath the wet surface layer, taken now, after the
         freezing rule and before the conveying (held_bed_tangent)."""
-        if self.conveyed_path == "flow":
-            return self.no_normal, self.no_normal
-        if self.conveyed_path == "bed_tangent":
-            return model.bed_normals
+        if self.conveyed_path != "held_bed_tangent":
+            return self._normals_if(self.conveyed_path == "bed_tangent", model)
         if self.path_normals[0].size < s.capacity:
             self.path_normals = (np.zeros(s.capacity), np.zeros(s.capacity))
         bed_interface.normals_of_the_bed_beneath(
