@@ -8,7 +8,8 @@ Runs config/scenes/sediment_bed_still_water.yaml once per combination (one threa
 ``--jobs`` at a time, run directories under results/verification/bed_at_rest/) and measures
 with ``scoursph.post.bed_at_rest`` at every snapshot: the shift of the sand surface and of the
 water surface in dx, the effective pressure of every sand row against its submerged weight
-(rho_b - rho_w) g d, and the water's pressure against rho_w g (eta - z). The effective pressure is measured as the SPH
+(rho_b - rho_w) g d, and the water's pressure against rho_w g (eta - z) (and its gradient
+against rho_w g, with the level above the top row + dx/2 where its line reaches p = 0). The effective pressure is measured as the SPH
 pressure less the hydrostatic pore pressure; with ``--yield-pressure bed_depth`` Eq. 4 takes
 the submerged weight itself (``sph.bed_depth``) and the SPH value only drives the motion.
 The targets (mobile-bed
@@ -103,6 +104,8 @@ def row_of(case, states, eq4, wall):
             "largest_eq4_pressure_error": np.abs(eq4.effective_error()).max(),
             "largest_water_pressure_error": water.max(),
             "largest_water_pressure_error_below_top_row": water[1:].max(),
+            "water_pressure_gradient_error": last.water_gradient_error(),
+            "pressure_surface_offset_dx": last.pressure_surface_offset() / dx,
             "wall_time_s": wall}
 
 

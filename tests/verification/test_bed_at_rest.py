@@ -85,6 +85,19 @@ def test_water_is_hydrostatic_below_the_surface_rows(default_bed):
     assert np.all(np.abs(error[4:]) < 0.05)
 
 
+def test_water_pressure_gradient_is_hydrostatic_to_the_bed(default_bed):
+    """The same rows as one line of p against depth (every row but the top one): its slope
+    against rho_w g, whatever level the pressure's zero lies at."""
+    last = default_bed[-1]
+    gradient, level = last.water_gradient_error(), last.pressure_surface_offset()
+    print(f"water pressure gradient / rho_w g - 1: {gradient:+.5f}; p = 0 at "
+          f"{level / 0.0125:+.3f} dx above the top row + dx/2")
+    # target 5 % (the issue's water target, read as the gradient); measured -0.037 % with the
+    # two-stage scheme and -0.033 % with the lagged predictor, p = 0 at 0.172 dx above the
+    # top row + dx/2: the row errors above are that level's, not a departure from hydrostatics
+    assert abs(gradient) < 0.05
+
+
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured: the water surfaces of the two runs 0.102 mm "
                    "(0.020 dx) apart at t = 20 s (-0.51 against -0.61 mm), the sand surfaces "

@@ -37,6 +37,26 @@ class RestState:
         """p / rho_w g (eta - z) - 1 per water row, top first."""
         return self.water_pressure / self.water_hydrostatic - 1.0
 
+    def _water_line(self, skip_rows: int) -> tuple:
+        """(slope [Pa/m], intercept [Pa]) of a least-squares line of the water rows' p against
+        their depth, the top ``skip_rows`` rows left out."""
+        slope, intercept = np.polyfit(self.water_depth[skip_rows:],
+                                      self.water_pressure[skip_rows:], 1)
+        return float(slope), float(intercept)
+
+    def water_gradient_error(self, skip_rows: int = 1) -> float:
+        """The water's vertical pressure gradient (the line of p against depth through the
+        rows below the top ``skip_rows``) over rho_w |g|, less 1: whether the water is
+        hydrostatic whatever the level its pressure refers to."""
+        slope, _ = self._water_line(skip_rows)
+        return slope / (self.water_hydrostatic[-1] / self.water_depth[-1]) - 1.0
+
+    def pressure_surface_offset(self, skip_rows: int = 1) -> float:
+        """How far above the measured water surface (the top row's z + dx/2) the same line
+        reaches p = 0 [m]: the level the water's pressure is hydrostatic below."""
+        slope, intercept = self._water_line(skip_rows)
+        return intercept / slope
+
 
 def lattice_rows(first, phase: int, dx: float) -> dict:
     """{pid: row index from the top (0 = top row)} of the fluid particles of ``phase`` in the
