@@ -2,6 +2,7 @@
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from scoursph.scene import SceneError, load_scene
@@ -85,4 +86,29 @@ def test_bad_sediment_options_give_one_line_error_and_exit_2(tmp_path, override,
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and expected in lines[0] and "Traceback" not in result.stderr
+    assert not (tmp_path / "run").exists()
+
+
+def test_velocity_noise_offsets_a_block_within_its_amplitude_and_repeats_by_seed():
+    from scoursph.scene.initial import initial_columns
+    settings = ["fluid.1.velocity_noise.amplitude=0.01", "fluid.1.velocity_noise.seed=3"]
+    plain = initial_columns(load_scene(SCENES / "channel_sand_bed.yaml"))
+    noisy = initial_columns(load_scene(SCENES / "channel_sand_bed.yaml", settings))
+    again = initial_columns(load_scene(SCENES / "channel_sand_bed.yaml", settings))
+    offset = noisy["u"] - plain["u"]
+    water = (plain["phase"] == 0) & (plain["kind"] == 0)
+    # the water block only, within the amplitude; the sand block and walls untouched
+    assert np.all(np.abs(offset[water]) <= 0.01) and np.all(offset[~water] == 0.0)
+    # uniform on [-a, a]: standard deviation a / sqrt(3) = 5.77e-3 m/s, within 10 % for the
+    # block's particles (hundreds), and the mean within 4 standard errors of zero
+    assert abs(offset[water].std() / (0.01 / np.sqrt(3)) - 1.0) < 0.10
+    assert abs(offset[water].mean()) < 4 * 0.01 / np.sqrt(3) / np.sqrt(water.sum())
+    np.testing.assert_array_equal(noisy["w"], again["w"])
+
+
+def test_a_negative_velocity_noise_is_refused(tmp_path):
+    result = run_cli("run", str(SCENES / "channel_sand_bed.yaml"), "--out", str(tmp_path / "run"),
+                     "--set", "fluid.1.velocity_noise.amplitude=-1")
+    assert result.returncode == 2
+    assert "'fluid.1.velocity_noise.amplitude' = -1 is out of range (must be >= 0)" in result.stderr
     assert not (tmp_path / "run").exists()

@@ -65,9 +65,9 @@ def initial_columns(scene: Scene) -> dict:
         else:
             pressure = np.zeros_like(z)
         rho = material.density + pressure / c2
-        u, w = block.get("velocity", [0.0, 0.0])
+        u, w = _start_velocity(block, len(x))
         parts.append(dict(
-            x=x, z=z, u=np.full_like(x, u), w=np.full_like(x, w), rho=rho, mass=rho * dx * dx,
+            x=x, z=z, u=u, w=w, rho=rho, mass=rho * dx * dx,
             rho_ref=np.full_like(x, material.density), nu_ref=np.full_like(x, material.viscosity),
             kind=np.full(len(x), KIND_FLUID, dtype=np.int8),
             phase=np.full(len(x), PHASE_CODES[material.phase], dtype=np.int8),
@@ -93,6 +93,19 @@ def initial_columns(scene: Scene) -> dict:
     columns = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
     columns.pop("hydrostatic")
     return columns
+
+
+def _start_velocity(block: dict, count: int) -> tuple:
+    """(u, w) of a block's particles [m/s]: its velocity, plus with velocity_noise values
+    drawn uniformly from [-amplitude, amplitude] (seeded, so that a run repeats)."""
+    u0, w0 = block.get("velocity", [0.0, 0.0])
+    u, w = np.full(count, float(u0)), np.full(count, float(w0))
+    noise = block.get("velocity_noise")
+    if noise is not None and count:
+        draw = np.random.default_rng(noise.get("seed", 0)).uniform(-1.0, 1.0, (2, count))
+        u += noise["amplitude"] * draw[0]
+        w += noise["amplitude"] * draw[1]
+    return u, w
 
 
 def _released_pressure(block: dict, start: str, x, z, density: float, g: float) -> np.ndarray:

@@ -165,6 +165,16 @@ FLUID_BLOCK = {
                                             "wall, the incompressible field at the instant its "
                                             "face at x_max (x_min) is released (dam break)"},
         "surface_level": {**NUMBER, "description": "free surface for the hydrostatic start [m]"},
+        "velocity_noise": {
+            "type": "object", "additionalProperties": False, "required": ["amplitude"],
+            "description": "a random start on top of velocity: each particle's u and w "
+                           "offset by values drawn uniformly from [-amplitude, amplitude], "
+                           "so that a flow that the lattice keeps column-symmetric starts "
+                           "disordered, as a developed flow is",
+            "properties": {"amplitude": {"type": "number", "minimum": 0,
+                                         "description": "[m/s]"},
+                           "seed": {"type": "integer", "minimum": 0,
+                                    "description": "of the random draw (default 0)"}}},
     },
 }
 
