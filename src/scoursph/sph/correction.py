@@ -17,7 +17,7 @@ from .rheology import concentration_weights
 # the raw gradient. Measured on the dam break: correcting down to det = 0.1 or 0.5 made the
 # tip of the surge develop tensions of -1e4 Pa and leak through the bed; 0.8 does not.
 MIN_DETERMINANT = 0.8
-# a finite "never" for min_determinant (fastmath assumes no infinities)
+# a finite "never" for min_determinant
 NO_CORRECTION = 1.0e300
 
 
@@ -39,7 +39,7 @@ def corrected(i, gx, gz, m11, m12, m21, m22):
     return renormalized(m11[i], m12[i], m21[i], m22[i], gx, gz)
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True)
 def geometry_sweep(ids, x, z, volume, u, w, u_grad, w_grad, fluid_flag, neighbours, count,
                    moving_count, h, period_x, min_determinant, m11, m12, m21, m22,
                    dudx, dudz, dwdx, dwdz, concentration):

@@ -185,7 +185,7 @@ def pair_contact(r, radius, coefficient, mass_i, mass_j):
     return coefficient * 2.0 * mass_j / (mass_i + mass_j) * overlap / max(r, 1.0e-12 * radius)
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True)
 def force_sweep(moving_ids, parts, x, z, u, w, u_grad, w_grad, u_mirror, w_mirror, rho, p, mass,
                 volume, p_over_rho2, density_excess, rho_ref, nu, neighbours, count,
                 moving_count, h, period_x, m11, m12, m21, m22, laplacian_weight,
@@ -428,7 +428,7 @@ def pair_inputs(n, mass, rho, p, rho_ref, kind, wall_kind, volume, p_over_rho2,
         fluid_flag[i] = 0.0 if kind[i] == wall_kind else 1.0
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True)
 def stress_divergence_sweep(n, x, z, volume, fluid_flag, neighbours, count, h, period_x,
                             m11, m12, m21, m22, txx, txz, tzz, ax, az):
     """a_i += sum_j V_j (T_j - T_i) . grad^ W_ij for the non-wall particles among 0..n-1: the

@@ -107,7 +107,7 @@ def bin_particles(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz):
                     allocate_bins(n, ncx, ncz))
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True)
 def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz,
                          radius, period_x, neighbours, count, moving_count, bins):
     """Fill neighbours[i, :count[i]] with every j != i closer than ``radius``, the moving
@@ -120,8 +120,9 @@ def build_neighbour_list(x, z, kind, wall_kind, n, x_min, z_min, cell_dx, cell_d
     turbulence); 0 means no periodicity. bins: the counting sort's work arrays
     (``allocate_bins``). Returns the largest count, so that the caller can
     detect an overflow of the table width (rows that overflow are left incomplete).
-    fastmath: 1.11x (13.8 -> 12.5 ms at 97k particles, 2 threads, same-process A/B; the same
-    lists), a pair within round-off of the search radius being immaterial (kernel zero beyond 2h).
+    No fastmath (it gave 1.11x here): with it, code that numba compiles in the process and the
+    same code loaded from its cache round differently, so that a run repeated itself only
+    with a warm cache (tests/unit/test_numba_cache.py).
     """
     cell_start, sorted_ids = bin_into(x, z, n, x_min, z_min, cell_dx, cell_dz, ncx, ncz, bins)
     sorted_x, sorted_z, sorted_kind = bins.sorted_x, bins.sorted_z, bins.sorted_kind

@@ -110,7 +110,7 @@ def fill_wall_blocks(active_walls, neighbours, moving_count, lanes, lane_count, 
             block_width[b] = widest
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True)
 def wall_sweep(bounds, lanes, lane_count, block_width, block_neighbours, sums, x, z, u, w,
                rho, p, rho_ref, h, period_x, gx, gz, sound_speed, slip_sign, clamp_negative,
                u_grad, w_grad, u_mirror, w_mirror):
@@ -118,9 +118,9 @@ def wall_sweep(bounds, lanes, lane_count, block_width, block_neighbours, sums, x
     blocks of ``wall_blocks``.
 
     slip_sign = -1 for no-slip walls, +1 for free-slip walls. The ghost arrays of moving
-    particles are not written: the sweeps read u, w for them. Units: SI. fastmath lets the
-    sums be reordered (the per-wall loop it replaced gained 1.7x from it, results equal to
-    5e-16 of the largest pressure).
+    particles are not written: the sweeps read u, w for them. Units: SI. No fastmath: it
+    reordered the sums differently in freshly compiled and cached code
+    (``neighbours.build_neighbour_list``).
     """
     for part in prange(len(bounds) - 1):
         for b in range(bounds[part], bounds[part + 1]):
