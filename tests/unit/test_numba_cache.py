@@ -60,7 +60,7 @@ def state_digest(cache_dir) -> str:
 
 
 def test_code_loaded_from_the_cache_repeats_the_freshly_compiled_run_bit_for_bit(tmp_path):
-    # measured with fastmath in the four sweeps: the two digests differed (the T21 run's dt
+    # measured with fastmath in the five sweeps: the two digests differed (the T21 run's dt
     # from step 200 on in the last digit, z_s at 165 s 37.5 against 62.2 mm)
     fresh = state_digest(tmp_path / "numba_cache")       # an empty cache: compiles all
     cached = state_digest(tmp_path / "numba_cache")      # loads all of it
