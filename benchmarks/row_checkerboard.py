@@ -44,7 +44,7 @@ def alternating_amplitude(x: np.ndarray, values: np.ndarray) -> float:
 def row_ids(first, rows: int) -> dict:
     """{row name: particle ids}: the lowest ``rows`` water rows ('water 1' the first above the
     bed) and the highest ``rows`` sediment rows ('sand 1' the top one)."""
-    dx = float(np.median(np.diff(np.unique(np.round(first.x.values, 6)))))
+    dx = float(first.attrs["dx"])
     named = {}
     water = lattice_rows(first, PHASE_WATER, dx)
     bottom = max(water.values())
@@ -83,7 +83,8 @@ def growth_rates(table: pd.DataFrame, fields: list, speed: float, pressure: floa
         entry = {"row": row}
         for f in fields:
             t, a = part.t_s.values, part[f"{f}_amplitude"].values
-            floor = np.median(a[(t > 0.0) & (t <= 5.0)]) if ((t > 0.0) & (t <= 5.0)).any() else 0
+            early = (t > 0.0) & (t <= 5.0)
+            floor = np.median(a[early]) if early.any() else 0.0
             low, high = max(1e3 * floor, 1e-300), 1e-3 * scales.get(f, 1.0)
             band = (a > low) & (a < high)
             entry[f"{f}_growth_1_s"] = (np.polyfit(t[band], np.log(a[band]), 1)[0]
