@@ -3,7 +3,7 @@ sph/bed_interface.py): the bed normal of a flat frozen lattice, and a water latt
 over it without divergence (a uniform slide has none in the continuum)."""
 import numpy as np
 
-from scoursph.sph.bed_interface import bed_normals, normals_of_the_bed_beneath
+from scoursph.sph.bed_interface import bed_members, bed_normals, normals_of_the_bed_beneath
 from scoursph.sph.forces import force_sweep, normal_relative_velocity
 from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table,
                                      build_neighbour_list)
@@ -29,11 +29,12 @@ def sand_under_water(shift=0.0, nx=24, nz=24):
     return x, z, phase, frozen, nb, cnt
 
 
-def normals(x, z, phase, frozen, nb, cnt):
+def normals(x, z, phase, frozen, nb, cnt, members=None):
+    """The bed normals; ``members`` the particles they sum (the held ones by default)."""
     n = len(x)
     normal_x, normal_z = np.full(n, np.nan), np.full(n, np.nan)
     bed_normals(n, np.arange(n, dtype=np.uint32), x, z, phase, frozen, WATER, nb, cnt, cnt, H,
-                0.0, normal_x, normal_z)
+                0.0, normal_x, normal_z, frozen if members is None else members)
     return normal_x, normal_z
 
 
@@ -84,6 +85,33 @@ def test_the_flat_held_bed_has_the_upward_normal_where_water_lies_within_2h():
     frozen[:] = 0
     normal_x, normal_z = normals(x, z, phase, frozen, nb, cnt)
     assert np.all(normal_x == 0.0) and np.all(normal_z == 0.0)
+
+
+def test_a_released_bed_particle_leaves_no_hole_in_the_normals_of_the_whole_bed():
+    # numerics.bed_normal_from. One particle of the second sand row released (frozen = 0),
+    # as the freezing rule's static test releases one for a step: summed over the held
+    # particles, the normals of its neighbours in the row turn towards the gap (measured
+    # (+-0.946, 0.324): with the water sliding over them at u, the continuity then reads most
+    # of u as a compression or an expansion); summed over the freezing rule's whole bed
+    # (c > c_bed, held or not) they stay the flat bed's (0, 1) to round-off.
+    x, z, phase, frozen, nb, cnt = sand_under_water()
+    n = len(x)
+    conc = np.where(phase == SAND, 1.0, 0.0)
+    gap = int(np.argmin(np.hypot(x - 12.5 * DX, z - 10.5 * DX)))     # second row, mid-bed
+    assert phase[gap] == SAND
+    frozen[gap] = 0
+    held_x, held_z = normals(x, z, phase, frozen, nb, cnt)
+    members = np.zeros(n, np.int8)
+    bed_members(n, frozen, np.zeros(n, np.int8), 0, phase, SAND, conc, 0.6, members)
+    assert members[gap] == 1 and members[phase == WATER].sum() == 0
+    bed_x, bed_z = normals(x, z, phase, frozen, nb, cnt, members)
+    beside = (phase == SAND) & (frozen != 0) & (np.hypot(x - x[gap], z - z[gap]) < 1.1 * DX)
+    wet = beside & (held_z != 0.0)
+    assert wet.sum() >= 3
+    assert np.max(np.abs(held_x[wet])) > 0.5
+    assert np.all(np.abs(bed_x[wet]) < 1e-12) and np.all(np.abs(bed_z[wet] - 1.0) < 1e-12)
+    # the released particle itself takes none (it is not held)
+    assert bed_x[gap] == 0.0 and bed_z[gap] == 0.0
 
 
 def test_the_bed_beneath_a_released_row_keeps_its_normal_whatever_the_row_spacing():

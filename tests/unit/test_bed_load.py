@@ -12,6 +12,7 @@ from scoursph.sph.neighbours import (allocate_bins, allocate_neighbour_table,
                                      build_neighbour_list)
 
 from ..conftest import SCENES
+from .test_release_impulse import instant
 
 G = 9.81
 D50 = 0.0018
@@ -67,7 +68,7 @@ def test_released_surface_particles_are_conveyed_while_their_path_is_inside_the_
     no_normal = np.zeros(7)
     conveyed = bed_load.convey_released_surface(
         7, wet, stress, critical, ax, az, limit, flow_u, flow_w, to_shields, coefficient,
-        theta_c, scale, no_normal, no_normal, frozen, convey_u, convey_w, None)
+        theta_c, scale, no_normal, no_normal, frozen, convey_u, convey_w, None, *instant(7))
     assert list(frozen) == [1, 0, 2, 0, 2, 2, 0] and conveyed == 3
     speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
     for i in (2, 5):
@@ -97,7 +98,8 @@ def test_conveyed_path_on_the_bed_tangent():
     coefficient, theta_c = bed_load.LAWS["wong_parker"]
     conveyed = bed_load.convey_released_surface(
         3, wet, stress, critical, np.zeros(3), np.zeros(3), 3.0, flow_u, flow_w, to_shields,
-        coefficient, theta_c, scale, normal_x, normal_z, frozen, convey_u, convey_w, None)
+        coefficient, theta_c, scale, normal_x, normal_z, frozen, convey_u, convey_w, None,
+        *instant(3))
     speed = scale * 3.97 * (0.2 - 0.0495) ** 1.5
     assert conveyed == 2 and list(frozen) == [2, 2, 0]
     assert convey_u[0] == pytest.approx(speed, rel=1e-12) and convey_w[0] == 0.0

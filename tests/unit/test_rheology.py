@@ -15,6 +15,8 @@ from scoursph.sph.pore_pressure import LocalSurfacePorePressure
 from scoursph.sph.neighbours import allocate_bins, allocate_neighbour_table, build_neighbour_list
 from scoursph.sph.summation_density import lattice_number_density
 
+from .test_release_impulse import instant
+
 C1, C2, C3 = 0.3, 0.6, 0.99          # paper Sect. 2 (Ulrich et al. 2013)
 EDDY, ETA_S, ETA_MC = 1.0e-4, 3.0e-3, 8.0e-3
 
@@ -200,7 +202,7 @@ def test_freezing_rule():
     frozen = np.ones(6, dtype=np.int8)
     no_normal = np.zeros(6)
     held = rheology.freeze_unyielded(6, kind, 0, phase, 1, conc, C2, capped, ax, az, limit,
-                                     no_normal, no_normal, frozen)
+                                     no_normal, no_normal, frozen, *instant(6))
     assert list(frozen) == [1, 0, 0, 0, 0, 1] and held == 2
 
 
@@ -217,7 +219,8 @@ def test_bed_contact_static_test_leaves_out_the_push_into_the_bed():
     ones = np.ones(6, dtype=np.int8)
     frozen = np.zeros(6, dtype=np.int8)
     held = rheology.freeze_unyielded(6, np.zeros(6, dtype=np.int8), 0, ones, 1, np.ones(6), C2,
-                                     ones, ax, az, limit, normal_x, normal_z, frozen)
+                                     ones, ax, az, limit, normal_x, normal_z, frozen,
+                                     *instant(6))
     assert list(frozen) == [1, 1, 0, 0, 0, 0] and held == 2
     # on a 60 deg face (outward normal tilted 60 deg from +z), the unsupported weight
     # a = (0, -4) loads the friction cone with its part along the face, 4 sin 60 = 3.46 > 3
@@ -225,7 +228,7 @@ def test_bed_contact_static_test_leaves_out_the_push_into_the_bed():
     frozen[:] = 0
     rheology.freeze_unyielded(1, np.zeros(1, dtype=np.int8), 0, ones, 1, np.ones(1), C2, ones,
                               np.zeros(1), np.array([-4.0]), limit, np.array([np.sin(face)]),
-                              np.array([np.cos(face)]), frozen)
+                              np.array([np.cos(face)]), frozen, *instant(1))
     assert frozen[0] == 0
     assert rheology.frictional_acceleration2(0.0, -4.0, np.sin(face), np.cos(face)) == \
         pytest.approx((4.0 * np.sin(face)) ** 2, rel=1e-12)

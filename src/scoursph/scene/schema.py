@@ -129,6 +129,23 @@ MATERIAL = {
                                        "that pushes it into the bed, which the grains below "
                                        "carry (bed_contact, sph/rheology.py; not in the "
                                        "paper; needs numerics.bed_continuity: normal)"},
+        "static_release": {"enum": ["instant", "impulse"], "default": "instant",
+                           "description": "when a held particle whose load exceeds the "
+                                          "static limit is released: at once (instant), or "
+                                          "once the excess, integrated twice over the steps "
+                                          "it lasts, has carried it release_travel_grains "
+                                          "d50 (impulse; sph/release_impulse.py, not in the "
+                                          "paper)"},
+        "release_travel_grains": {**POSITIVE, "default": 0.5,
+                                  "description": "with static_release: impulse, the travel "
+                                                 "[grain diameters d50] that releases a held "
+                                                 "particle (sph/release_impulse.py)"},
+        "static_load": {"enum": ["particle", "bed_patch"], "default": "particle",
+                        "description": "the acceleration that the static test of the freezing "
+                                       "rule and the conveyed row's test along its path read: "
+                                       "the particle's own (particle), or the kernel mean over "
+                                       "the bed grains within its support, itself included "
+                                       "(bed_patch, sph/static_load.py; not in the paper)"},
         "skip_resting": {"type": "boolean", "default": False,
                          "description": "leave out of the step the frozen bed particles whose "
                                         "neighbours are all frozen or walls: they keep the "
@@ -291,6 +308,15 @@ SCENE_SCHEMA = {
                                    "Eq. 1) or its component along the bed normal (normal: the "
                                    "held bed a boundary the water slides along, as the walls' "
                                    "mirror velocity); sph/bed_interface.py"},
+                "bed_normal_from": {
+                    "enum": ["held", "bed"],
+                    "description": "the particles whose positions give the bed normal of "
+                                   "bed_continuity: normal (and of the options that read it): "
+                                   "the held ones (held), or the freezing rule's whole bed, "
+                                   "sediment with c above its freezing threshold, held or "
+                                   "not (bed), so that a particle the rule releases leaves "
+                                   "no hole in its neighbours' normals; sph/bed_interface.py, "
+                                   "not in the paper"},
                 "continuity": {
                     "enum": ["mass", "volume"],
                     "description": "neighbour weight of the continuity equation: m_j (mass, "
@@ -474,6 +500,7 @@ NUMERICS_DEFAULTS = {
     "pressure_term": "monaghan",
     "continuity": "mass",
     "bed_continuity": "full",
+    "bed_normal_from": "held",
     "interface_viscosity": "harmonic",
     "artificial_viscosity": 0.0,
     "wall_slip": "no_slip",

@@ -57,8 +57,8 @@ def water_within_support(i, x, z, phase, frozen, water_phase, neighbours, moving
 @njit(inline="always", cache=True)
 def held_neighbour_normal(i, x, z, frozen, neighbours, moving_count, count, h, period_x):
     """(n_x, n_z): the unit outward normal sum_k (x_i - x_k) W_ik / |...| over the held
-    neighbours k of particle i (frozen != 0) and its wall neighbours; (0, 0) if they sum to
-    nothing."""
+    neighbours k of particle i (frozen != 0; or any other nonzero marking of the bed, as
+    ``bed_members``) and its wall neighbours; (0, 0) if they sum to nothing."""
     sum_x = 0.0
     sum_z = 0.0
     for m in range(count[i]):
@@ -76,12 +76,25 @@ def held_neighbour_normal(i, x, z, frozen, neighbours, moving_count, count, h, p
 
 
 @njit(parallel=True, cache=True)
+def bed_members(n, frozen, kind, moving_kind, phase, granular_phase, conc, c_bed, member):
+    """member[i] = 1 for the particles that a bed normal sums (``numerics.bed_normal_from:
+    bed``): the held ones (frozen != 0) and the rest of the freezing rule's bed, the moving
+    sediment with c > c_bed, held or not; 0 for every other particle."""
+    for i in prange(n):
+        member[i] = 1 if (frozen[i] != 0 or (kind[i] == moving_kind
+                                             and phase[i] == granular_phase
+                                             and conc[i] > c_bed)) else 0
+
+
+@njit(parallel=True, cache=True)
 def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_count, count, h,
-                period_x, normal_x, normal_z):
+                period_x, normal_x, normal_z, member):
     """The unit bed normal n [-] (module docstring) of every held particle of ``ids``
     (frozen != 0) with a water particle within the kernel's support 2h; zero for every other
     particle 0..n-1 (so that a pair reads the sum of its two particles' values: the held
-    one's). The rigid neighbours k are the held particles and the walls."""
+    one's). The rigid neighbours k are the walls and the particles with member != 0: the
+    held ones (member = frozen, ``numerics.bed_normal_from: held``) or the freezing rule's
+    whole bed (``bed_members``, ``bed``)."""
     for i in prange(n):
         normal_x[i] = 0.0
         normal_z[i] = 0.0
@@ -90,7 +103,7 @@ def bed_normals(n, ids, x, z, phase, frozen, water_phase, neighbours, moving_cou
         if frozen[i] == 0 or not water_within_support(i, x, z, phase, frozen, water_phase,
                                                       neighbours, moving_count, h, period_x):
             continue
-        normal_x[i], normal_z[i] = held_neighbour_normal(i, x, z, frozen, neighbours,
+        normal_x[i], normal_z[i] = held_neighbour_normal(i, x, z, member, neighbours,
                                                          moving_count, count, h, period_x)
 
 

@@ -101,6 +101,7 @@ from numba import njit, prange
 from .forces import pair_kernel
 from .integrator import wrap_into_period
 from .pore_pressure import column_of
+from .release_impulse import still_held
 
 CONVEYED = 2            # the value of ``frozen`` that marks a conveyed particle
 
@@ -120,7 +121,8 @@ def bed_load_number(theta, coefficient, critical_shields):
 def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az,
                             static_limit, flow_u, flow_w, stress_to_shields, coefficient,
                             critical_shields, speed_scale, normal_x, normal_z, frozen,
-                            convey_u, convey_w, relaxed_number):
+                            convey_u, convey_w, relaxed_number, travel, travel_limit,
+                            excess):
     """The surface-layer bed particles under water (wet_surface = 1, from
     ``rheology.held_by_water_stress``, which also gives the water's stress flow_stress [Pa]
     on them and the kernel mean (flow_u, flow_w) [m/s] of its velocity) that the Shields test
@@ -136,6 +138,10 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
     rule's state (the full static test). convey_u, convey_w are zero for every particle not
     conveyed. relaxed_number: None (q* of each particle's own stress), or q* [-] per particle
     relaxed along the bed over the saturation length (``relaxed_bed_load_number``).
+    travel [m], travel_limit [m], excess [m/s^2]: a particle whose |a . e|
+    exceeds the limit is still conveyed while its travel is below travel_limit
+    (``release_impulse``; 0: freed at once), and excess receives |a . e| - static_limit
+    (with travel_limit > 0).
     Returns the number conveyed."""
     conveyed = 0
     for i in prange(n):
@@ -151,7 +157,10 @@ def convey_released_surface(n, wet_surface, flow_stress, critical_stress, ax, az
             continue
         along_u, along_w = path_u / norm, path_w / norm
         along = ax[i] * along_u + az[i] * along_w
-        if along * along > static_limit * static_limit:
+        if travel_limit > 0.0:
+            excess[i] = abs(along) - static_limit
+        if along * along > static_limit * static_limit and not still_held(travel[i],
+                                                                         travel_limit):
             continue        # free: the freezing rule left it at 0 (released)
         frozen[i] = CONVEYED
         conveyed += 1

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from . import bed_interface, bed_load, rheology
+from . import bed_interface, bed_load, release_impulse, rheology, static_load
 from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure, column_count)
@@ -90,6 +90,15 @@ class GranularPhase:
         self.conveyed_spreading = float(prm["conveyed_spreading"])
         # static_test: bed_contact reads the held bed's normals; magnitude a zero normal
         self.static_contact = prm["static_test"] == "bed_contact"
+        # static_release: impulse holds a particle over the limit until the excess has
+        # carried it release_travel_grains d50 (travel limit 0: released at once)
+        self.release_travel = (float(prm["release_travel_grains"])
+                               * float(prm["grain_diameter"])
+                               if prm["static_release"] == "impulse" else 0.0)
+        self.load_excess = np.zeros(0)
+        # static_load: bed_patch reads the kernel mean of the bed grains' reactions
+        self.patch_load = prm["static_load"] == "bed_patch"
+        self.patch_acceleration = (np.zeros(0), np.zeros(0))
         # saturation_length L > 0: the conveyed row's q* relaxed along the bed over L, in
         # columns of width dx over the domain (work arrays: the column values and 4 passes)
         self.saturation_length = float(prm["saturation_length"])
@@ -134,6 +143,7 @@ class GranularPhase:
         self.relaxation_time = float(prm["density_relaxation_time"])
         self.number_density = np.zeros(0)      # rho_sigma [kg/m^3] with T > 0
         self.kernel_sum = np.zeros(0)          # sigma = sum_j W_ij [1/m^2], geometry sweep
+        self.density_at_step_end = False
         if prm["density_rule"] == "summation":
             self.lattice_density = lattice_number_density(scene.dx, scene.h)
             self.dx = scene.dx
@@ -141,9 +151,21 @@ class GranularPhase:
                 self.after_neighbours = self._density_after_neighbours
                 # and at the step's end, so that the state's density (the integrator's start,
                 # the health check, the snapshots) is that of the particles' final positions
-                self.end_of_step = self._density_from_number_density
+                self.density_at_step_end = True
                 self.advance = self._positions_moved
                 self.density_is_current = False    # set from the positions the particles hold
+        if self.density_at_step_end or self.release_travel > 0.0:
+            self.end_of_step = self._end_of_step
+
+    def _end_of_step(self, model, s) -> None:
+        """The summation density of the final positions (density_rule summation, T = 0) and
+        the held particles' travel under their load's excess (static_release: impulse)."""
+        if self.density_at_step_end:
+            self._density_from_number_density(model, s)
+        if self.release_travel > 0.0 and self.load_excess.size >= s.n:
+            release_impulse.accumulate_travel(s.n, self.load_excess, s.frozen,
+                                              model.last_dt, s.release_speed,
+                                              s.release_travel)
 
     def _density_after_neighbours(self, model, s) -> None:
         """The summation density for an evaluation, unless the particles have not moved since
@@ -273,24 +295,43 @@ class GranularPhase:
                 int(self.bed_load), self.flow_stress, self.held_by_stress, self.flow_u,
                 self.flow_w, self.wet_surface)
             held_by_flow = self.held_by_stress
+        load_x, load_z = self._static_load(model, s)
+        if self.load_excess.size < s.capacity:
+            self.load_excess = np.zeros(s.capacity)
+        # (passed as three arguments: numba 0.6x loses a parallel loop's writes to an array
+        # unpacked from a tuple argument)
+        release = (s.release_travel, self.release_travel, self.load_excess)
         self.frozen_count = rheology.freeze_unyielded(
             n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
-            held_by_flow, s.ax, s.az, self.static_limit,
-            *self._normals_if(self.static_contact, model), s.frozen)
+            held_by_flow, load_x, load_z, self.static_limit,
+            *self._normals_if(self.static_contact, model), s.frozen, *release)
         if self.bed_load:
             coefficient, critical_shields = self.bed_load_law
             self.conveyed_count = bed_load.convey_released_surface(
-                n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
+                n, self.wet_surface, self.flow_stress, self.critical_stress, load_x, load_z,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale,
                 *self._path_normals(model, s), s.frozen, s.convey_u,
-                s.convey_w, self._relaxed_number(model, s))
+                s.convey_w, self._relaxed_number(model, s), *release)
             if self.conveyed_spreading > 0.0:
                 bed_load.spread_conveyed_row(n, s.frozen, s.x, s.z, s.phase, PHASE_SEDIMENT,
                                              model.neighbours, model.moving_count, model.h,
                                              model.period_x, model.dx,
                                              self.conveyed_spreading, *model.bed_normals,
                                              s.convey_u, s.convey_w)
+
+    def _static_load(self, model, s):
+        """The acceleration the static tests read (``static_load``): (s.ax, s.az), or their
+        kernel mean over the bed grains (bed_patch)."""
+        if not self.patch_load:
+            return s.ax, s.az
+        if self.patch_acceleration[0].size < s.capacity:
+            self.patch_acceleration = (np.zeros(s.capacity), np.zeros(s.capacity))
+        static_load.bed_patch_acceleration(
+            s.n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above, s.x,
+            s.z, s.mass, s.rho, s.ax, s.az, model.neighbours, model.moving_count, model.h,
+            model.period_x, *self.patch_acceleration)
+        return self.patch_acceleration
 
     def _relaxed_number(self, model, s):
         """q* of the wet surface relaxed over the saturation length (``bed_load``), or None

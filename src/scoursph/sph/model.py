@@ -38,7 +38,7 @@ from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, alloc
                          build_neighbour_list, cell_sort_order, max_displacement,
                          max_neighbours_for, runs_per_thread)
 from .open_boundaries import InflowBuffer, OutflowBuffer
-from .state import KIND_FLUID, KIND_WALL, PHASE_WATER, ParticleState
+from .state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT, PHASE_WATER, ParticleState
 from .turbulence import KEpsilonTurbulence
 
 
@@ -139,6 +139,14 @@ class Model:
         self.bed_normals = None
         if self.numerics["bed_continuity"] == "normal" and scene.sediment is not None:
             self.bed_normals = (np.zeros(capacity), np.zeros(capacity))
+        # bed_normal_from: bed sums the freezing rule's whole bed (c > c_bed), so that a
+        # particle the rule releases leaves no hole in its neighbours' normals
+        self.bed_members = None
+        if self.bed_normals is not None and self.numerics["bed_normal_from"] == "bed":
+            sand = scene.sediment
+            c1, c2, c3 = (float(c) for c in sand["concentration_thresholds"])
+            self.bed_member_threshold = c2 if sand["freeze_above"] == "c2" else c3
+            self.bed_members = np.zeros(capacity, dtype=np.int8)
         self.slip_sign = -1.0 if self.numerics["wall_slip"] == "no_slip" else 1.0
         self.diffusion_coef = self.numerics["density_diffusion"] * self.h * self.sound_speed
         self.interface_weights = forces.INTERFACE_WEIGHTS[self.numerics["density_diffusion_interface"]]
@@ -349,9 +357,16 @@ class Model:
                 self.bed_roughness, self.wall_share, self.bed_nu, self.log_law_shear,
                 self.bed_friction_velocity2)
         if self.bed_normals is not None:
+            members = s.frozen
+            if self.bed_members is not None:
+                members = self.bed_members
+                bed_interface.bed_members(n, s.frozen, s.kind, KIND_FLUID, s.phase,
+                                          PHASE_SEDIMENT, s.conc, self.bed_member_threshold,
+                                          members)
             bed_interface.bed_normals(n, self.moving_ids, s.x, s.z, s.phase, s.frozen,
                                       PHASE_WATER, self.neighbours, self.moving_count,
-                                      self.count, self.h, self.period_x, *self.bed_normals)
+                                      self.count, self.h, self.period_x, *self.bed_normals,
+                                      members)
         forces.force_sweep(self.moving_ids, self.moving_parts, s.x, s.z, s.u, s.w, s.u_grad,
                            s.w_grad, s.u_mirror, s.w_mirror, s.rho, s.p, s.mass, self.volume,
                            self.p_over_rho2, self.density_excess, s.rho_ref, s.nu,

@@ -47,6 +47,7 @@ from numba import njit, prange
 
 from .kernel import wendland_c2
 from .neighbours import pair_offset
+from .release_impulse import still_held
 
 
 @njit(inline="always", cache=True)
@@ -207,7 +208,8 @@ def frictional_acceleration2(ax, az, normal_x, normal_z):
 
 @njit(parallel=True, cache=True)
 def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
-                     held_by_flow, ax, az, static_limit, normal_x, normal_z, frozen):
+                     held_by_flow, ax, az, static_limit, normal_x, normal_z, frozen, travel,
+                     travel_limit, excess):
     """Freezing rule: frozen = 1 for unyielded bed particles (module docstring).
 
     A bed particle is sediment with c > c_bed (c2 or c3, ``freeze_above``). It is held if the
@@ -215,17 +217,27 @@ def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
     stress on it is below the critical Shields stress) and |a - min(a . n, 0) n| <=
     static_limit = g' sin phi [m/s^2], n its outward bed normal (``static_test:
     bed_contact``) or zero (the whole |a|: ``static_test: magnitude``, and every particle
-    without a normal). Returns the number held.
+    without a normal). travel [m], travel_limit [m], excess [m/s^2] (``release``): a particle
+    held by the flow whose load exceeds the limit stays held while its travel is below
+    travel_limit (``release_impulse``; 0: released at once), and excess receives the load's
+    excess over the limit, |a - min(a . n, 0) n| - static_limit, negative within it (with
+    travel_limit > 0; zero for every other particle). Returns the number held.
     """
     held = 0
     for i in prange(n):
         frozen[i] = 0
+        excess[i] = 0.0
         if not is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed):
             continue
-        if held_by_flow[i] and frictional_acceleration2(
-                ax[i], az[i], normal_x[i], normal_z[i]) <= static_limit ** 2:
-            frozen[i] = 1
-            held += 1
+        if not held_by_flow[i]:
+            continue
+        load2 = frictional_acceleration2(ax[i], az[i], normal_x[i], normal_z[i])
+        if travel_limit > 0.0:
+            excess[i] = load2 ** 0.5 - static_limit
+        if load2 > static_limit ** 2 and not still_held(travel[i], travel_limit):
+            continue
+        frozen[i] = 1
+        held += 1
     return held
 
 

@@ -42,6 +42,9 @@ FLOAT_FIELDS = (
     # strain-rate norm ||s|| (Eqs. 4-5) [1/s]; the velocity along which a conveyed surface
     # particle's position moves (``bed_load``, frozen = 2) [m/s]
     "conc", "strain_rate", "convey_u", "convey_w",
+    # the speed and travel [m/s, m] that a held particle's load excess has given it over the
+    # steps it has exceeded the static limit (``release_impulse``; zero with ``instant``)
+    "release_speed", "release_travel",
     # unit normal of the wall surface at a wall particle, out of the wall (numerics.wall_contact
     # = normal; zero elsewhere and with the radial contact force) [-]
     "wall_nx", "wall_nz",
