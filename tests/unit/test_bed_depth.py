@@ -2,6 +2,7 @@
 import numpy as np
 
 from scoursph.sph.bed_depth import BedDepthPressure
+from scoursph.sph.pore_pressure import column_value
 from scoursph.sph.state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
 
 from .test_pore_pressure import BED_TOP, DX, G, RHO_SAT, RHO_W, bed_under_sloping_surface
@@ -41,3 +42,32 @@ def test_a_grain_carried_above_the_bed_does_not_load_the_bed_below():
     expected = (RHO_SAT - RHO_W) * G * (BED_TOP - s.z[:s.n][below])
     assert np.abs(out[below] - expected).max() < 1e-6 * expected.max()
     assert out[s.n - 1] == 0.0                                 # the grain itself: above the bed
+
+
+def test_in_a_periodic_domain_the_columns_across_the_seam_fill_a_missing_top():
+    # A periodic channel's bed whose end column has lost its top particle for a moment (the
+    # surface row's grain that crossed the seam, wrapped to x_min, before the next one
+    # arrives). The 3-column median fills a single missing top from the columns beside it;
+    # at an end column padded with itself it cannot, and the second row there reads the
+    # top row's load (DX/2 of bed above it, 24 Pa, instead of 3 DX/2): the surface layer's
+    # rule then takes that particle for the surface. With the columns across the seam (the
+    # domain periodic) it keeps its load, exactly.
+    s = bed_under_sloping_surface()
+    n = s.n
+    sand = s.phase[:n] == PHASE_SEDIMENT
+    last = np.isclose(s.x[:n], 1.2 - DX / 2)
+    top = np.where(sand & last & np.isclose(s.z[:n], BED_TOP - DX / 2))[0][0]
+    s.phase[top] = 0                                    # no longer sediment: the top is gone
+    second = np.where(sand & last & np.isclose(s.z[:n], BED_TOP - 1.5 * DX))[0][0]
+    weight = (RHO_SAT - RHO_W) * G
+    for periodic, expected in ((False, weight * DX / 2), (True, weight * 1.5 * DX)):
+        model = BedDepthPressure(0.0, 1.2, DX, weight, periodic)
+        out = np.full(n, np.nan)
+        assert model.update(s, KIND_FLUID, KIND_WALL, out)
+        assert abs(out[second] - expected) < 1e-9 * expected
+    # and a value between the last column's centre and the seam is interpolated across it
+    model = BedDepthPressure(0.0, 1.2, DX, 1.0, True)
+    model.bed[:] = 0.0
+    model.bed[-1], model.bed[0] = 1.0, 3.0
+    assert abs(column_value(1.2 - DX / 4, 0.0, model.bin_width, model.bed, True) - 1.5) < 1e-12
+    assert column_value(1.2 - DX / 4, 0.0, model.bin_width, model.bed, False) == 1.0

@@ -52,10 +52,11 @@ class GranularPhase:
         effective = prm["yield_pressure"] == "effective" and bool(waters)
         pore_weight = rho_pore * math.hypot(*scene.gravity)
         d = scene.domain
+        periodic = bool(d.get("periodic_x", False))
         # yield_pressure bed_depth: the skeleton pressure from the geometry (``bed_depth``)
         self.skeleton_model = (BedDepthPressure(d["x_min"], d["x_max"], scene.dx,
                                                 (self.rho_g - rho_pore)
-                                                * math.hypot(*scene.gravity))
+                                                * math.hypot(*scene.gravity), periodic)
                                if prm["yield_pressure"] == "bed_depth" else None)
         self.skeleton = np.zeros(0)
         if not effective:
@@ -65,7 +66,7 @@ class GranularPhase:
         else:
             rule = (BedSurfacePorePressure if prm["pore_pressure"] == "bed_surface"
                     else LocalSurfacePorePressure)
-            self.pore_model = rule(d["x_min"], d["x_max"], scene.dx, pore_weight)
+            self.pore_model = rule(d["x_min"], d["x_max"], scene.dx, pore_weight, periodic)
         self.pore = np.zeros(0)
         self.freeze = bool(prm["freeze_unyielded"])
         self.freeze_above = self.c2 if prm["freeze_above"] == "c2" else self.c3
@@ -82,7 +83,8 @@ class GranularPhase:
         self.surface_model = None
         if self.flow_test == "shields":
             self.surface_model = (self.skeleton_model if self.skeleton_model is not None
-                                  else BedDepthPressure(d["x_min"], d["x_max"], scene.dx, 1.0))
+                                  else BedDepthPressure(d["x_min"], d["x_max"], scene.dx, 1.0,
+                                                        periodic))
             self.surface_layer = self.surface_model.submerged_weight * scene.dx
         # surface_transport: bed_load conveys the surface layer the Shields test releases
         self.bed_load = prm["surface_transport"] == "bed_load"

@@ -72,20 +72,25 @@ def interpolate_missing(values, valid, out):
 
 
 @njit(cache=True)
-def surface_from_tops(tops, half_spacing, surface):
+def surface_from_tops(tops, half_spacing, surface, periodic):
     """Free surface per column [m] into ``surface``, from the column tops: empty columns
     interpolated from their neighbours, a 3-column running median (the end columns padded
-    with themselves), plus half a particle spacing. All NaN, and False, if every column is
-    empty."""
+    with themselves, or with the columns across the seam if ``periodic``: the columns then
+    tile one period of x), plus half a particle spacing. All NaN, and False, if every column
+    is empty."""
     if not interpolate_missing(tops, tops > NO_SURFACE / 2, surface):
         surface[:] = np.nan
         return False
     nb = surface.size
     if nb >= 3:
-        previous = surface[0]
+        previous = surface[nb - 1] if periodic else surface[0]
+        first = surface[0]
         for b in range(nb):
             here = surface[b]
-            following = surface[min(b + 1, nb - 1)]
+            if b + 1 < nb:
+                following = surface[b + 1]
+            else:
+                following = first if periodic else here
             surface[b] = median_of_three(previous, here, following)
             previous = here
     for b in range(nb):
@@ -94,41 +99,56 @@ def surface_from_tops(tops, half_spacing, surface):
 
 
 @njit(inline="always", cache=True)
-def column_value(x, x0, bin_width, values):
+def column_value(x, x0, bin_width, values, periodic):
     """A per-column value at x [m], linear between column centres and held beyond the end
-    centres (np.interp over the centres)."""
+    centres (np.interp over the centres), or, if ``periodic`` (the columns tile one period),
+    linear across the seam between the last column's centre and the first's."""
     nb = values.shape[0]
     s = (x - x0) / bin_width - 0.5
     b = int(np.floor(s))
+    f = s - b
+    if periodic:
+        return (1.0 - f) * values[b % nb] + f * values[(b + 1) % nb]
     if b < 0:
         return values[0]
     if b >= nb - 1:
         return values[nb - 1]
-    f = s - b
     return (1.0 - f) * values[b] + f * values[b + 1]
+
+
+def columns_of_the_domain(x_min: float, x_max: float, dx: float, periodic: bool):
+    """(count, width [m]) of the bed and surface columns: width dx over [x_min, x_max], or,
+    in a domain periodic in x, the nearest whole number of columns that tile the period (at
+    least 3), so that the column after the last one is the first."""
+    if not periodic:
+        return column_count(x_min, x_max, dx), dx
+    count = max(3, int(round((x_max - x_min) / dx)))
+    return count, (x_max - x_min) / count
 
 
 @njit(cache=True)
 def pore_pressure_below(n, x, z, kind, moving_kind, surface, x0, bin_width, pore_weight,
-                        pore):
+                        pore, periodic):
     """pore[i] = pore_weight max(eta(x_i) - z_i, 0) [Pa] for moving particles, eta linearly
     interpolated between column centres (pore_weight = rho_w |g| [Pa/m])."""
     for i in range(n):
         if kind[i] != moving_kind:
             pore[i] = 0.0
             continue
-        eta = column_value(x[i], x0, bin_width, surface)
+        eta = column_value(x[i], x0, bin_width, surface, periodic)
         pore[i] = pore_weight * max(eta - z[i], 0.0)
 
 
 class LocalSurfacePorePressure:
     """Pore pressure under the free surface found from the particles, every step."""
 
-    def __init__(self, x_min: float, x_max: float, dx: float, pore_weight: float):
+    def __init__(self, x_min: float, x_max: float, dx: float, pore_weight: float,
+                 periodic: bool = False):
         self.x0 = x_min
-        self.bin_width = dx
+        self.periodic = periodic
+        columns, self.bin_width = columns_of_the_domain(x_min, x_max, dx, periodic)
         self.half_spacing = 0.5 * dx
-        self.tops = np.empty(column_count(x_min, x_max, self.bin_width))
+        self.tops = np.empty(columns)
         self.pore_weight = pore_weight
         self.surface = np.full(self.tops.size, np.nan)
 
@@ -137,7 +157,8 @@ class LocalSurfacePorePressure:
         holds a particle."""
         found = free_surface_pore_pressure(s.n, s.x, s.z, s.kind, moving_kind, wall_kind,
                                            self.x0, self.bin_width, self.half_spacing,
-                                           self.pore_weight, self.tops, self.surface, pore)
+                                           self.pore_weight, self.tops, self.surface, pore,
+                                           self.periodic)
         if not found:
             pore[:s.n] = 0.0
         return found
@@ -145,13 +166,14 @@ class LocalSurfacePorePressure:
 
 @njit(cache=True)
 def free_surface_pore_pressure(n, x, z, kind, moving_kind, wall_kind, x0, bin_width,
-                               half_spacing, pore_weight, tops, surface, pore):
+                               half_spacing, pore_weight, tops, surface, pore, periodic):
     """The free-surface rule in one compiled call: column tops, surface, pore pressure below
     it [Pa]. False (pore unset) if no column holds a particle."""
     column_tops(n, x, z, kind, wall_kind, x0, bin_width, tops)
-    if not surface_from_tops(tops, half_spacing, surface):
+    if not surface_from_tops(tops, half_spacing, surface, periodic):
         return False
-    pore_pressure_below(n, x, z, kind, moving_kind, surface, x0, bin_width, pore_weight, pore)
+    pore_pressure_below(n, x, z, kind, moving_kind, surface, x0, bin_width, pore_weight, pore,
+                        periodic)
     return True
 
 
@@ -192,7 +214,7 @@ def bed_surface_water_pressure(n, x, z, p, kind, phase, wall_kind, sediment_phas
 @njit(cache=True)
 def pore_pressure_below_bed(n, x, z, kind, phase, moving_kind, sediment_phase, surface, x0,
                             bin_width, pore_weight, bed_top, pressure_sum, counts, bed,
-                            at_bed, pore):
+                            at_bed, pore, periodic):
     """The bed-surface rule for the sediment particles (``BedSurfacePorePressure``), given the
     free surface and the columns' bed tops and water pressures: pore = p_w(z_bed) + rho_w |g|
     (z_bed - z) [Pa], both interpolated in x between column centres. bed and at_bed are work
@@ -207,8 +229,9 @@ def pore_pressure_below_bed(n, x, z, kind, phase, moving_kind, sediment_phase, s
             at_bed[b] = pore_weight * max(surface[b] - bed[b], 0.0)
     for i in range(n):          # in place: no work arrays allocated per step
         if kind[i] == moving_kind and phase[i] == sediment_phase:
-            pore[i] = (column_value(x[i], x0, bin_width, at_bed)
-                       + pore_weight * (column_value(x[i], x0, bin_width, bed) - z[i]))
+            pore[i] = (column_value(x[i], x0, bin_width, at_bed, periodic)
+                       + pore_weight * (column_value(x[i], x0, bin_width, bed, periodic)
+                                        - z[i]))
 
 
 class BedSurfacePorePressure(LocalSurfacePorePressure):
@@ -226,8 +249,9 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
     200-555 Pa against a submerged weight of about 60 Pa). Columns without water on the bed
     take the free-surface rule; columns without sediment are interpolated."""
 
-    def __init__(self, x_min: float, x_max: float, dx: float, pore_weight: float):
-        super().__init__(x_min, x_max, dx, pore_weight)
+    def __init__(self, x_min: float, x_max: float, dx: float, pore_weight: float,
+                 periodic: bool = False):
+        super().__init__(x_min, x_max, dx, pore_weight, periodic)
         self.band = 2.0 * dx
         self.bed_top = np.empty(self.tops.size)
         self.pressure_sum = np.empty(self.tops.size)
@@ -245,7 +269,7 @@ class BedSurfacePorePressure(LocalSurfacePorePressure):
         pore_pressure_below_bed(s.n, s.x, s.z, s.kind, s.phase, moving_kind, PHASE_SEDIMENT,
                                 self.surface, self.x0, self.bin_width, self.pore_weight,
                                 self.bed_top, self.pressure_sum, self.counts, self.bed,
-                                self.at_bed, pore)
+                                self.at_bed, pore, self.periodic)
         return True
 
 
