@@ -140,12 +140,6 @@ MATERIAL = {
                                   "description": "with static_release: impulse, the travel "
                                                  "[grain diameters d50] that releases a held "
                                                  "particle (sph/release_impulse.py)"},
-        "static_load": {"enum": ["particle", "bed_patch"], "default": "particle",
-                        "description": "the acceleration that the static test of the freezing "
-                                       "rule and the conveyed row's test along its path read: "
-                                       "the particle's own (particle), or the kernel mean over "
-                                       "the bed grains within its support, itself included "
-                                       "(bed_patch, sph/static_load.py; not in the paper)"},
         "skip_resting": {"type": "boolean", "default": False,
                          "description": "leave out of the step the frozen bed particles whose "
                                         "neighbours are all frozen or walls: they keep the "

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from . import bed_interface, bed_load, release_impulse, rheology, static_load
+from . import bed_interface, bed_load, release_impulse, rheology
 from .bed_depth import BedDepthPressure
 from .pore_pressure import (BedSurfacePorePressure, FixedLevelPorePressure,
                             LocalSurfacePorePressure, column_count)
@@ -98,9 +98,6 @@ class GranularPhase:
                                * float(prm["grain_diameter"])
                                if prm["static_release"] == "impulse" else 0.0)
         self.load_excess = np.zeros(0)
-        # static_load: bed_patch reads the kernel mean of the bed grains' reactions
-        self.patch_load = prm["static_load"] == "bed_patch"
-        self.patch_acceleration = (np.zeros(0), np.zeros(0))
         # saturation_length L > 0: the conveyed row's q* relaxed along the bed over L, in
         # columns of width dx over the domain (work arrays: the column values and 4 passes)
         self.saturation_length = float(prm["saturation_length"])
@@ -297,20 +294,19 @@ class GranularPhase:
                 int(self.bed_load), self.flow_stress, self.held_by_stress, self.flow_u,
                 self.flow_w, self.wet_surface)
             held_by_flow = self.held_by_stress
-        load_x, load_z = self._static_load(model, s)
         if self.load_excess.size < s.capacity:
             self.load_excess = np.zeros(s.capacity)
-        # (passed as three arguments: numba 0.6x loses a parallel loop's writes to an array
-        # unpacked from a tuple argument)
+        # (passed as three arguments: with numba 0.68 a parallel loop lost its writes to an
+        # array unpacked from a tuple argument)
         release = (s.release_travel, self.release_travel, self.load_excess)
         self.frozen_count = rheology.freeze_unyielded(
             n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
-            held_by_flow, load_x, load_z, self.static_limit,
+            held_by_flow, s.ax, s.az, self.static_limit,
             *self._normals_if(self.static_contact, model), s.frozen, *release)
         if self.bed_load:
             coefficient, critical_shields = self.bed_load_law
             self.conveyed_count = bed_load.convey_released_surface(
-                n, self.wet_surface, self.flow_stress, self.critical_stress, load_x, load_z,
+                n, self.wet_surface, self.flow_stress, self.critical_stress, s.ax, s.az,
                 self.static_limit, self.flow_u, self.flow_w, self.stress_to_shields,
                 coefficient, critical_shields, self.bed_load_speed_scale,
                 *self._path_normals(model, s), s.frozen, s.convey_u,
@@ -321,19 +317,6 @@ class GranularPhase:
                                              model.period_x, model.dx,
                                              self.conveyed_spreading, *model.bed_normals,
                                              s.convey_u, s.convey_w)
-
-    def _static_load(self, model, s):
-        """The acceleration the static tests read (``static_load``): (s.ax, s.az), or their
-        kernel mean over the bed grains (bed_patch)."""
-        if not self.patch_load:
-            return s.ax, s.az
-        if self.patch_acceleration[0].size < s.capacity:
-            self.patch_acceleration = (np.zeros(s.capacity), np.zeros(s.capacity))
-        static_load.bed_patch_acceleration(
-            s.n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above, s.x,
-            s.z, s.mass, s.rho, s.ax, s.az, model.neighbours, model.moving_count, model.h,
-            model.period_x, *self.patch_acceleration)
-        return self.patch_acceleration
 
     def _relaxed_number(self, model, s):
         """q* of the wet surface relaxed over the saturation length (``bed_load``), or None
