@@ -144,7 +144,7 @@ class Model:
         self.bed_members = None
         if self.bed_normals is not None and self.numerics["bed_normal_from"] == "bed":
             sand = scene.sediment
-            c1, c2, c3 = (float(c) for c in sand["concentration_thresholds"])
+            _, c2, c3 = (float(c) for c in sand["concentration_thresholds"])
             self.bed_member_threshold = c2 if sand["freeze_above"] == "c2" else c3
             self.bed_members = np.zeros(capacity, dtype=np.int8)
         self.slip_sign = -1.0 if self.numerics["wall_slip"] == "no_slip" else 1.0

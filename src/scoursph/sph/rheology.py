@@ -31,6 +31,10 @@ c_i > c3 with freeze_above: c3) is held at rest when it is unyielded in both sen
     pressure carries only part of the top row's submerged weight; the rest, |a| = 2.7-2.9
     m/s^2 on a flat bed at dx = 12.5 mm against g' sin phi = 3.2 m/s^2, points into the bed,
     where the grains below carry it by contact, and does not load the friction cone.
+With ``static_release: impulse`` (``release_impulse``; not in the paper) a particle held by the
+flow whose load exceeds the limit stays held until the load's excess, integrated twice over
+the steps it lasts, has carried it release_travel_grains d50: a grain leaves its pocket by the
+impulse of the force, not its peak.
 The flow half reads the strain rate (``freeze_flow_test: strain_rate``, above) or, with
 ``freeze_flow_test: shields``, for the grains of the bed surface, the stress of the water on
 them (not in the paper; see docs/granular.md): a bed particle of the surface layer (its
