@@ -37,6 +37,7 @@ def settled_point(tmp_path, depth_ratio):
     return sweep_point(history, SETTLE_S), settled
 
 
+@pytest.mark.slow        # two 5 s runs, 146 s of the default suite's 867 s on 2 cores
 def test_raising_the_tailwater_carries_the_label_across_the_lower_drop_limit(tmp_path):
     low, low_frames = settled_point(tmp_path, 3.2)
     high, high_frames = settled_point(tmp_path, 3.8)

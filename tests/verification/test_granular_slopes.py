@@ -195,3 +195,23 @@ def test_slopes_keep_their_verdicts_with_the_bed_contact_static_test(tmp_path_fa
     moved = displacement(*steep)
     assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
     assert face_angle(steep[1]) < face_angle(steep[0]) - 4.0
+
+
+IMPULSE = "materials.sand.static_release=impulse"
+
+
+@pytest.mark.slow
+def test_slopes_keep_their_verdicts_with_the_impulse_release(tmp_path_factory):
+    """static_release: impulse (sph/release_impulse.py) with the bed-contact set: a held grain
+    over the limit leaves its pocket once the load's excess has carried it d50 / 2. The mild
+    bank still holds (measured 0.39 dx in 1.5 s); the steep one still fails, more slowly: by
+    the criteria above at 10 s, not at 5 s (measured 1.29 dx, 23 particles beyond 0.5 dx, face
+    56.3 -> 48.4 deg in 10 s; at 5 s 1.00 dx, 14, 51.2 deg; without the option 1.20 dx, 20,
+    48.1 deg at 5 s)."""
+    mild = run(tmp_path_factory, "sediment_slope_mild", BED_LOAD, *BED_CONTACT, IMPULSE)
+    assert displacement(*mild).max() < 0.5 * DX
+    steep = run(tmp_path_factory, "sediment_slope_steep", BED_LOAD, *BED_CONTACT, IMPULSE,
+                "output.end_time=10.0", "output.interval=0.5")
+    moved = displacement(*steep)
+    assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
+    assert face_angle(steep[1]) < face_angle(steep[0]) - 4.0
