@@ -9,9 +9,10 @@ grains around it form (Diplas et al. 2008, Science 322:717: entrainment under tu
 fluctuations follows the product of the force's excess and its duration, not its peak;
 Valyrakis et al. 2010, J. Geophys. Res. 115:F02006). In this model a single release is also
 not harmless: the neighbours of a particle released for one step see their pair rules change
-(the bed's normals, its continuity and viscosity), and in the periodic channel from a
-disordered start one release at the limit set off the break-up of the whole bed within 5-10
-steps (docs/granular.md, "The release of a held grain").
+(the bed's normals and the water's continuity over them), and in the periodic channel at
+theta = 0.4 one held particle released for one step breaks the whole bed up within 12 steps
+(``benchmarks/release_cascade.py``; docs/granular.md, "The seam of the periodic channel,
+and the release of a held grain").
 
 With ``impulse`` the held particle is a grain in its pocket. Its load's excess over the limit,
 Delta a = |a_load| - a_limit (negative within it), accelerates it, friction stops it:
@@ -23,12 +24,11 @@ and it stays held while s_e is below ``release_travel`` = f d50 (f =
 ``release_travel_grains``, 0.5 by default: the grain lifted by its radius out of its pocket).
 Once s_e reaches it the particle is released as with ``instant``, and it keeps v_e and s_e
 while it moves: out of its pocket, it is released again at once whenever the rule would hold
-it under a load over the limit, until steps within the limit bring v_e back to zero. A steady excess Delta a
-releases after t = sqrt(2 f d50 / Delta a): 0.042 s for 1 m/s^2 and f d50 = 0.9 mm, 0.058 s on
-a submerged slope of 50 deg (Delta a = g' (sin 50 - sin 41) = 0.54 m/s^2, g' = 4.88 m/s^2);
-a load that scatters about a mean excess releases after about the same time; a one-step
-spike of 30 m/s^2 (dt = 2e-4 s) carries the grain 30 dt^2 = 1.2e-6 m, and the steps within
-the limit after it stop it again.
+it under a load over the limit, until steps within the limit bring v_e back to zero. A
+steady excess Delta a releases after t = sqrt(2 f d50 / Delta a): 0.042 s for 1 m/s^2 and
+f d50 = 0.9 mm, 0.058 s on a submerged slope of 50 deg (Delta a = g' (sin 50 - sin 41) =
+0.54 m/s^2, g' = 4.88 m/s^2); a one-step spike of 30 m/s^2 (dt = 2e-4 s) carries the grain
+30 dt^2 = 1.2e-6 m, and the steps within the limit after it stop it again.
 """
 from numba import njit, prange
 
