@@ -15,6 +15,7 @@ the sediment [m/s^2]. Writes results/verification/release_cascade{tag}.csv and .
 thread (NUMBA_NUM_THREADS=1 unless set).
 """
 import argparse
+import inspect
 import os
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
@@ -44,13 +45,14 @@ class OneRelease:
 
     def __init__(self, rule):
         self.rule = rule
+        self.frozen_argument = list(inspect.signature(rule.py_func).parameters).index("frozen")
         self.index = -1
         self.evaluations_left = 0
 
     def __call__(self, *args):
         held = self.rule(*args)
         if self.evaluations_left > 0:
-            frozen = args[13]
+            frozen = args[self.frozen_argument]
             held -= int(frozen[self.index] == 1)
             frozen[self.index] = 0
             self.evaluations_left -= 1
@@ -99,7 +101,7 @@ def main(argv=None):
     release = OneRelease(granular.rheology.freeze_unyielded)
     granular.rheology.freeze_unyielded = release
     rows, t = [], 0.0
-    evaluations_per_step = 1 if model.numerics["integrator"] == "lagged_predictor" else 2
+    evaluations_per_step = 1 if model.lagged_predictor else 2
     try:
         for step in range(1, args.release_step + args.after + 1):
             if step == args.release_step:

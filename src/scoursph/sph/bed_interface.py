@@ -36,6 +36,7 @@ from numba import njit, prange
 
 from .kernel import wendland_c2
 from .neighbours import pair_offset
+from .rheology import is_bed_particle
 
 
 @njit(cache=True)
@@ -55,15 +56,16 @@ def water_within_support(i, x, z, phase, frozen, water_phase, neighbours, moving
 
 
 @njit(inline="always", cache=True)
-def held_neighbour_normal(i, x, z, frozen, neighbours, moving_count, count, h, period_x):
-    """(n_x, n_z): the unit outward normal sum_k (x_i - x_k) W_ik / |...| over the held
-    neighbours k of particle i (frozen != 0; or any other nonzero marking of the bed, as
-    ``bed_members``) and its wall neighbours; (0, 0) if they sum to nothing."""
+def held_neighbour_normal(i, x, z, members, neighbours, moving_count, count, h, period_x):
+    """(n_x, n_z): the unit outward normal sum_k (x_i - x_k) W_ik / |...| over the
+    neighbours k of particle i that ``members`` marks (members[k] != 0: the held ones, with
+    ``frozen``, or the whole bed, ``bed_members``) and its wall neighbours; (0, 0) if they sum
+    to nothing."""
     sum_x = 0.0
     sum_z = 0.0
     for m in range(count[i]):
         j = neighbours[i, m]
-        if m < moving_count[i] and frozen[j] == 0:       # not held
+        if m < moving_count[i] and members[j] == 0:      # not a member
             continue
         dx, dz = pair_offset(x, z, i, j, period_x)        # x_s - x_k
         weight = wendland_c2((dx * dx + dz * dz) ** 0.5, h)
@@ -81,9 +83,8 @@ def bed_members(n, frozen, kind, moving_kind, phase, granular_phase, conc, c_bed
     bed``): the held ones (frozen != 0) and the rest of the freezing rule's bed, the moving
     sediment with c > c_bed, held or not; 0 for every other particle."""
     for i in prange(n):
-        member[i] = 1 if (frozen[i] != 0 or (kind[i] == moving_kind
-                                             and phase[i] == granular_phase
-                                             and conc[i] > c_bed)) else 0
+        member[i] = 1 if (frozen[i] != 0 or is_bed_particle(
+            i, kind, moving_kind, phase, granular_phase, conc, c_bed)) else 0
 
 
 @njit(parallel=True, cache=True)

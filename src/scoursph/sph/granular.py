@@ -69,7 +69,7 @@ class GranularPhase:
             self.pore_model = rule(d["x_min"], d["x_max"], scene.dx, pore_weight, periodic)
         self.pore = np.zeros(0)
         self.freeze = bool(prm["freeze_unyielded"])
-        self.freeze_above = self.c2 if prm["freeze_above"] == "c2" else self.c3
+        self.freeze_above = rheology.bed_concentration_threshold(prm)
         self.static_limit = (rheology.submerged_gravity(scene.gravity, self.rho_g, rho_pore)
                              * self.sin_phi)
         # freeze_flow_test: shields reads the water's stress (rheology module docstring)

@@ -31,7 +31,8 @@ import math
 
 import numpy as np
 
-from . import bed_interface, eos, forces, integrator, shifting, timestep, wall_function, walls
+from . import (bed_interface, eos, forces, integrator, rheology, shifting, timestep,
+               wall_function, walls)
 from .correction import MIN_DETERMINANT, NO_CORRECTION, geometry_sweep
 from .neighbours import (SEARCH_RADIUS_IN_H, SKIN_IN_H, NeighbourOverflow, allocate_bins,
                          allocate_neighbour_table,
@@ -143,9 +144,7 @@ class Model:
         # particle the rule releases leaves no hole in its neighbours' normals
         self.bed_members = None
         if self.bed_normals is not None and self.numerics["bed_normal_from"] == "bed":
-            sand = scene.sediment
-            _, c2, c3 = (float(c) for c in sand["concentration_thresholds"])
-            self.bed_member_threshold = c2 if sand["freeze_above"] == "c2" else c3
+            self.bed_member_threshold = rheology.bed_concentration_threshold(scene.sediment)
             self.bed_members = np.zeros(capacity, dtype=np.int8)
         self.slip_sign = -1.0 if self.numerics["wall_slip"] == "no_slip" else 1.0
         self.diffusion_coef = self.numerics["density_diffusion"] * self.h * self.sound_speed

@@ -245,6 +245,13 @@ def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
     return held
 
 
+def bed_concentration_threshold(sediment: dict) -> float:
+    """c_bed [-]: the concentration above which sediment belongs to the freezing rule's bed,
+    c2 or c3 of ``concentration_thresholds`` as ``freeze_above`` names."""
+    _, c2, c3 = (float(c) for c in sediment["concentration_thresholds"])
+    return c2 if sediment["freeze_above"] == "c2" else c3
+
+
 def critical_shields_stress(theta_c: float, rho_grain: float, rho_water: float, gravity,
                             d50: float) -> float:
     """theta_c (rho_s - rho_w) |g| d50: the bed stress that sets a grain in motion. [Pa]"""
