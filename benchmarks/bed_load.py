@@ -3,7 +3,7 @@
 
     python benchmarks/bed_load.py [--dx 0.0125] [--theta 0.02 0.05 0.1 0.2 0.4]
         [--variant paper] [--end-time 40] [--window 15] [--until T] [--measure-only]
-        [--set KEY=VALUE ... --tag _NAME]
+        [--start plug|log_law] [--set KEY=VALUE ... --tag _NAME]
 
 config/scenes/channel_sand_bed.yaml (water 0.1 m deep over 0.05 m of the paper's sand:
 d50 = 1.8 mm, grains 2650 kg/m^3, porosity 0.4, chi = 10 Pa, phi = 41 deg, eta_max = 0.01
@@ -37,7 +37,8 @@ import numpy as np
 import pandas as pd
 
 from channel_flow import (D50, DEPTH, G, LENGTH, OUT, POROSITY, RHO_BED, RHO_S, RHO_W,
-                          flow_settings, merged_table, run_case, window_snapshots)
+                          flow_settings, log_law_start, merged_table, run_case,
+                          window_snapshots)
 from scoursph.io.runlog import read_log
 from scoursph.post import channel
 
@@ -219,6 +220,9 @@ def main(argv=None):
                         help="end of the measuring window [s] (default: the last snapshot), "
                              "for a window before the bed broke up")
     parser.add_argument("--measure-only", action="store_true")
+    parser.add_argument("--start", choices=["plug", "log_law"], default="plug",
+                        help="the water's start: the plug at the log law's depth mean (the "
+                             "runs before), or the log law itself (needs a --tag)")
     parser.add_argument("--set", dest="extra", action="append", default=[], metavar="KEY=VALUE",
                         help="a scene setting added to the variant's (repeatable; a probe: "
                              "name it with --tag)")
@@ -226,8 +230,8 @@ def main(argv=None):
                         help="appended to the variant's name in the run directory and the "
                              "table, for a run with --set")
     args = parser.parse_args(argv)
-    if args.extra and not args.tag:
-        parser.error("--set needs a --tag, so that the probe's run does not overwrite the "
+    if (args.extra or args.start != "plug") and not args.tag:
+        parser.error("--set and --start need a --tag, so that the probe's run does not overwrite the "
                      "variant's")
     rows = []
     for variant in args.variant:
@@ -237,6 +241,7 @@ def main(argv=None):
             if not args.measure_only:
                 run_case("channel_sand_bed.yaml", run,
                          flow_settings(theta, args.dx, args.end_time, args.interval)
+                         + (log_law_start(theta) if args.start == "log_law" else [])
                          + ["output.log_every=2000"] + VARIANTS[variant] + args.extra,
                          water_block=1)
             try:

@@ -147,6 +147,18 @@ def flow_settings(theta: float, dx: float, end_time: float, interval: float) -> 
             f"turbulence.initial_intensity={u_star / mean:.4g}"]
 
 
+def log_law_start(theta: float) -> list:
+    """--set values that start the water block at the rough log law of the channel at Shields
+    number theta (``velocity_profile``, scene/start_velocity.py) instead of the plug at its
+    depth mean, which gives the first row over the bed (u_mean / u(dx/2))^2 times the
+    uniform flow's stress at the start (3.8 at dx = 5 mm, 2.2 at 12.5 mm)."""
+    u_star = channel.shear_velocity(G, DEPTH, channel.slope_for_shields(theta, DEPTH, D50, RHO_S,
+                                                                        RHO_W))
+    return ["fluid.{water}.velocity_profile.law=rough_log_law",
+            f"fluid.{{water}}.velocity_profile.shear_velocity={u_star:.6g}",
+            f"fluid.{{water}}.velocity_profile.roughness={K_S}"]
+
+
 def run_case(scene_file: str, run: Path, settings: list, water_block: int) -> str:
     """One run of a channel scene with --set values (``{water}`` in a key is the index of the
     water block); returns the CLI's last line."""

@@ -40,7 +40,8 @@ import math
 
 import numpy as np
 
-KARMAN = 0.41
+from ..scene.start_velocity import KARMAN, rough_log_law  # noqa: F401 (the law's one home)
+
 PHASE_WATER, PHASE_SEDIMENT, KIND_FLUID = 0, 1, 0
 
 
@@ -62,11 +63,6 @@ def slope_for_shields(theta: float, depth: float, d50: float, rho_s: float, rho_
 def shields_number(tau_b: float, g: float, d50: float, rho_s: float, rho_w: float) -> float:
     """theta = tau_b / ((rho_s - rho_w) g d50). [-]"""
     return tau_b / ((rho_s - rho_w) * g * d50)
-
-
-def rough_log_law(z, u_star: float, k_s: float):
-    """u(z) = (u_* / kappa) ln(30 z / k_s), the rough-wall log law [m/s]."""
-    return u_star / KARMAN * np.log(30.0 * np.asarray(z, dtype=float) / k_s)
 
 
 def depth_mean_log_law(depth: float, u_star: float, k_s: float) -> float:

@@ -17,6 +17,7 @@ from .lattice import (lattice_indices_below_polyline, lattice_indices_in_polygon
                       tank_rectangles, unique_indices, rectangle_vertices, wall_layer_count)
 from .release import RELEASED_FACES, released_column_pressure
 from .scene import Scene
+from .start_velocity import start_velocity
 
 KIND_FLUID, KIND_WALL = 0, 1
 PHASE_CODES = {"water": 0, "sediment": 1}
@@ -65,7 +66,8 @@ def initial_columns(scene: Scene) -> dict:
         else:
             pressure = np.zeros_like(z)
         rho = material.density + pressure / c2
-        u, w = _start_velocity(block, len(x))
+        vertices = shape_vertices(block)
+        u, w = start_velocity(block, x, z, (*vertices.min(axis=0), *vertices.max(axis=0)))
         parts.append(dict(
             x=x, z=z, u=u, w=w, rho=rho, mass=rho * dx * dx,
             rho_ref=np.full_like(x, material.density), nu_ref=np.full_like(x, material.viscosity),
@@ -93,19 +95,6 @@ def initial_columns(scene: Scene) -> dict:
     columns = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
     columns.pop("hydrostatic")
     return columns
-
-
-def _start_velocity(block: dict, count: int) -> tuple:
-    """(u, w) of a block's particles [m/s]: its velocity, plus with velocity_noise values
-    drawn uniformly from [-amplitude, amplitude] (seeded, so that a run repeats)."""
-    u0, w0 = block.get("velocity", [0.0, 0.0])
-    u, w = np.full(count, float(u0)), np.full(count, float(w0))
-    noise = block.get("velocity_noise")
-    if noise is not None and count:
-        draw = np.random.default_rng(noise.get("seed", 0)).uniform(-1.0, 1.0, (2, count))
-        u += noise["amplitude"] * draw[0]
-        w += noise["amplitude"] * draw[1]
-    return u, w
 
 
 def _released_pressure(block: dict, start: str, x, z, density: float, g: float) -> np.ndarray:

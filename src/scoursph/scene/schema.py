@@ -176,16 +176,41 @@ FLUID_BLOCK = {
                                             "wall, the incompressible field at the instant its "
                                             "face at x_max (x_min) is released (dam break)"},
         "surface_level": {**NUMBER, "description": "free surface for the hydrostatic start [m]"},
+        "velocity_profile": {
+            "type": "object", "additionalProperties": False,
+            "required": ["law", "shear_velocity", "roughness"],
+            "description": "a start velocity u(z) in place of velocity's u "
+                           "(scene/start_velocity.py)",
+            "properties": {"law": {"enum": ["rough_log_law"],
+                                   "description": "(u*/kappa) ln(30 (z - bed_level) / k_s)"},
+                           "shear_velocity": {"type": "number", "minimum": 0,
+                                              "description": "u* [m/s]"},
+                           "roughness": {"type": "number", "exclusiveMinimum": 0,
+                                         "description": "k_s [m]"},
+                           "bed_level": {"type": "number",
+                                         "description": "z of the bed [m] (default: the "
+                                                        "block's bottom)"}}},
         "velocity_noise": {
             "type": "object", "additionalProperties": False, "required": ["amplitude"],
-            "description": "a random start on top of velocity: each particle's u and w "
-                           "offset by values drawn uniformly from [-amplitude, amplitude], "
+            "description": "a random start on top of velocity (white: each particle's u "
+                           "and w offset by values drawn uniformly from [-amplitude, "
+                           "amplitude]; or solenoidal), "
                            "so that a flow that the lattice keeps column-symmetric starts "
                            "disordered, as a developed flow is",
             "properties": {"amplitude": {"type": "number", "minimum": 0,
                                          "description": "[m/s]"},
                            "seed": {"type": "integer", "minimum": 0,
-                                    "description": "of the random draw (default 0)"}}},
+                                    "description": "of the random draw (default 0)"},
+                           "form": {"enum": ["white", "solenoidal"],
+                                    "description": "white (default): a draw per particle; "
+                                                   "solenoidal: the velocity of a random "
+                                                   "stream function, divergence-free, rms "
+                                                   "amplitude / sqrt(3) per component "
+                                                   "(scene/start_velocity.py)"},
+                           "wavelength": {"type": "number", "exclusiveMinimum": 0,
+                                          "description": "shortest wavelength of the "
+                                                         "solenoidal form [m] (default "
+                                                         "0.05)"}}},
     },
 }
 
