@@ -112,3 +112,16 @@ def test_a_negative_velocity_noise_is_refused(tmp_path):
     assert result.returncode == 2
     assert "'fluid.1.velocity_noise.amplitude' = -1 is out of range (must be >= 0)" in result.stderr
     assert not (tmp_path / "run").exists()
+
+
+def test_settings_of_a_scene_give_another_scene_its_entries():
+    from scoursph.scene import settings_of
+    settings = settings_of(SCENES / "t21_scour.yaml", ["materials.sand", "numerics"])
+    t21 = load_scene(SCENES / "t21_scour.yaml")
+    # applied to its own scene they change nothing; applied to a bank they carry every entry
+    assert load_scene(SCENES / "t21_scour.yaml", settings).config == t21.config
+    bank = load_scene(SCENES / "sediment_slope_mild.yaml", settings)
+    for key, value in t21.config["materials"]["sand"].items():
+        assert bank.config["materials"]["sand"][key] == value
+    assert all(bank.config["numerics"][key] == value
+               for key, value in t21.config["numerics"].items())

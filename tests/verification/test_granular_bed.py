@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from scoursph.io import read_snapshot
+from scoursph.post.bank import displacement, sediment_by_pid
 from scoursph.scene import load_scene
 
 from ..conftest import SCENES, run_scene_file
@@ -17,19 +18,6 @@ from ..conftest import SCENES, run_scene_file
 RHO_W, RHO_B, RHO_GRAIN, POROSITY, G = 1000.0, 1990.0, 2650.0, 0.4, 9.81
 H_B, H_W, DX = 0.05, 0.10, 0.01
 CHI, PHI = 10.0, math.radians(41.0)
-
-
-def sediment_by_pid(snapshot):
-    """x, z, c-free columns of the sediment particles, ordered by persistent id."""
-    keep = (snapshot.phase.values == 1) & (snapshot.kind.values == 0)
-    order = np.argsort(snapshot.pid.values[keep])
-    return {name: snapshot[name].values[keep][order] for name in ("x", "z", "p", "mass", "pid")}
-
-
-def displacement(first, last):
-    a, b = sediment_by_pid(first), sediment_by_pid(last)
-    assert np.array_equal(a["pid"], b["pid"])          # same particles, none created or lost
-    return np.hypot(b["x"] - a["x"], b["z"] - a["z"])
 
 
 @pytest.fixture(scope="module")

@@ -29,9 +29,9 @@ import pytest
 
 from scoursph.figures.granular_collapse import deposit, plot_collapse_deposit
 from scoursph.io import read_snapshot, snapshot_count
+from scoursph.post.bank import sediment_by_pid
 
 from ..conftest import run_scene_file
-from .test_granular_bed import sediment_by_pid
 
 SCENE = "granular_column_collapse"
 L_I, H_I, DX = 0.1, 0.1, 0.005

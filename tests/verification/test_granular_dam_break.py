@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 
 from scoursph.io import read_snapshot, snapshot_count
+from scoursph.post.bank import sediment_by_pid
 from scoursph.run import run_scene
 from scoursph.scene import load_scene
 
 from ..conftest import SCENES
-from .test_granular_bed import sediment_by_pid
 
 BED, DX = 0.04, 0.005
 

@@ -10,25 +10,18 @@ import numpy as np
 import pytest
 
 from scoursph.io import read_snapshot
+from scoursph.post import bank
+from scoursph.post.bank import displacement, sediment_by_pid
 from scoursph.run import run_scene
-from scoursph.scene import load_scene
+from scoursph.scene import load_scene, settings_of
 
 from ..conftest import SCENES
-from .test_granular_bed import displacement, sediment_by_pid
 
 DX, FLOOR, TOP, PHI_DEG = 0.01, 0.02, 0.1, 41.0
 
 
 def face_angle(snapshot) -> float:
-    """Slope of the bank face [deg]: line fit of the column tops between 20 % and 80 % of the
-    bank height above the bed layer (column width dx)."""
-    sed = sediment_by_pid(snapshot)
-    column = np.floor(sed["x"] / DX).astype(int)
-    xs = np.array([(c + 0.5) * DX for c in np.unique(column)])
-    zs = np.array([sed["z"][column == c].max() + 0.5 * DX for c in np.unique(column)])
-    low, high = FLOOR + 0.2 * (TOP - FLOOR), FLOOR + 0.8 * (TOP - FLOOR)
-    face = (zs > low) & (zs < high)
-    return float(np.degrees(np.arctan(-np.polyfit(xs[face], zs[face], 1)[0])))
+    return bank.face_angle(snapshot, DX, FLOOR, TOP)
 
 
 def run(tmp_path_factory, name, *overrides):
@@ -212,6 +205,39 @@ def test_slopes_keep_their_verdicts_with_the_impulse_release(tmp_path_factory):
     assert displacement(*mild).max() < 0.5 * DX
     steep = run(tmp_path_factory, "sediment_slope_steep", BED_LOAD, *BED_CONTACT, IMPULSE,
                 "output.end_time=10.0", "output.interval=0.5")
+    moved = displacement(*steep)
+    assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
+    assert face_angle(steep[1]) < face_angle(steep[0]) - 4.0
+
+
+# -- T21's bed set (the sand material and numerics of t21_scour.yaml) ------------------------
+T21_BED = settings_of(SCENES / "t21_scour.yaml", ["materials.sand", "numerics"])
+
+
+def test_the_t21_bed_set_holds_the_mild_bank_only_with_its_face_grains_in_the_bed(
+        tmp_path_factory):
+    """On the lattice's 25 deg face every step corner carries a particle with c = 0.50-0.51
+    (Eq. 3 without itself), below c2: with ``freeze_above: c2`` it is no part of the freezing
+    rule's bed and, under T21's multiphase pair, slides down the face as Eq. 6's fluid
+    (measured 1.1 dx in 1 s, 2.0 dx and 16 particles beyond 0.5 dx in 60 s; with the paper's
+    pressure term and continuity 0.37 dx; in 1.5 s 1.24 dx). With ``freeze_above: c1`` it
+    belongs to the bed and takes the static test: nothing moves 0.5 dx (measured 0.28 dx in
+    1.5 s, 0.41 dx in 60 s: ``benchmarks/bank_verdicts.py``)."""
+    c1 = run(tmp_path_factory, "sediment_slope_mild", *T21_BED, "materials.sand.freeze_above=c1")
+    c2 = run(tmp_path_factory, "sediment_slope_mild", *T21_BED, "materials.sand.freeze_above=c2")
+    print(f"25 deg bank, T21's bed set, 1.5 s: largest displacement "
+          f"{displacement(*c1).max() / DX:.3f} dx (c1), {displacement(*c2).max() / DX:.3f} dx (c2)")
+    assert displacement(*c1).max() < 0.5 * DX
+    assert displacement(*c2).max() > 0.5 * DX
+
+
+@pytest.mark.slow
+def test_the_t21_bed_set_with_its_face_grains_in_the_bed_fails_the_steep_bank(tmp_path_factory):
+    """``freeze_above: c1`` with T21's bed set: the 60 deg bank fails by the criteria above,
+    more slowly than with c2 (measured: met at 7 s; 1.20 dx, 15 particles beyond 0.5 dx, face
+    56.3 -> 47.7 deg at 10 s)."""
+    steep = run(tmp_path_factory, "sediment_slope_steep", *T21_BED,
+                "materials.sand.freeze_above=c1", "output.end_time=10.0", "output.interval=0.5")
     moved = displacement(*steep)
     assert moved.max() > 1.0 * DX and (moved > 0.5 * DX).sum() >= 15
     assert face_angle(steep[1]) < face_angle(steep[0]) - 4.0

@@ -1,4 +1,4 @@
 """Scene files: schema, validation, geometry shapes and particle lattices."""
-from .scene import Material, Scene, SceneError, load_scene, scene_from_dict
+from .scene import Material, Scene, SceneError, load_scene, scene_from_dict, settings_of
 
-__all__ = ["Material", "Scene", "SceneError", "load_scene", "scene_from_dict"]
+__all__ = ["Material", "Scene", "SceneError", "load_scene", "scene_from_dict", "settings_of"]

@@ -176,6 +176,22 @@ def _apply_override(config: dict, assignment: str) -> None:
         node[last] = value
 
 
+def settings_of(path, sections) -> list:
+    """``dotted.key=value`` overrides that give another scene the entries of ``sections``
+    (dotted paths of mappings, e.g. ``materials.sand``, ``numerics``) of the scene file at
+    ``path``, as written there (each value in YAML's flow style, as ``--set`` reads it)."""
+    config = yaml.safe_load(Path(path).read_text())
+    settings = []
+    for section in sections:
+        node = config
+        for part in section.split("."):
+            node = node[part]
+        for key, value in node.items():
+            text = yaml.safe_dump(value, default_flow_style=True).strip()
+            settings.append(f"{section}.{key}={text.removesuffix('...').strip()}")
+    return settings
+
+
 MIN_PARTICLES_ACROSS = 2
 
 

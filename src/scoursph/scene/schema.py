@@ -53,10 +53,11 @@ MATERIAL = {
                                                       "(sph/pore_pressure.py)"},
         "freeze_unyielded": {"type": "boolean", "default": True,
                              "description": "hold unyielded bed particles at rest"},
-        "freeze_above": {"enum": ["c2", "c3"], "default": "c2",
+        "freeze_above": {"enum": ["c1", "c2", "c3"], "default": "c2",
                          "description": "the particles freezing may hold: sediment with "
-                                        "c > c2 (where Eq. 6 begins to blend in Eq. 4) or "
-                                        "c > c3 (where Eq. 6 is Eq. 4 alone)"},
+                                        "c > c1 (where Eq. 6's suspension begins), c > c2 "
+                                        "(where Eq. 6 begins to blend in Eq. 4) or c > c3 "
+                                        "(where Eq. 6 is Eq. 4 alone)"},
         "freeze_flow_test": {"enum": ["strain_rate", "shields"], "default": "shields",
                              "description": "the flow half of the freezing rule: the capped "
                                             "Eq. 4 stress rho_g eta_max ||s|| below the yield "

@@ -216,7 +216,7 @@ def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
                      travel_limit, excess):
     """Freezing rule: frozen = 1 for unyielded bed particles (module docstring).
 
-    A bed particle is sediment with c > c_bed (c2 or c3, ``freeze_above``). It is held if the
+    A bed particle is sediment with c > c_bed (c1, c2 or c3, ``freeze_above``). It is held if the
     flow holds it (held_by_flow = 1: its uncapped Eq. 4 exceeds eta_max, or the water's
     stress on it is below the critical Shields stress) and |a - min(a . n, 0) n| <=
     static_limit = g' sin phi [m/s^2], n its outward bed normal (``static_test:
@@ -247,9 +247,9 @@ def freeze_unyielded(n, kind, moving_kind, phase, granular_phase, conc, c_bed,
 
 def bed_concentration_threshold(sediment: dict) -> float:
     """c_bed [-]: the concentration above which sediment belongs to the freezing rule's bed,
-    c2 or c3 of ``concentration_thresholds`` as ``freeze_above`` names."""
-    _, c2, c3 = (float(c) for c in sediment["concentration_thresholds"])
-    return c2 if sediment["freeze_above"] == "c2" else c3
+    c1, c2 or c3 of ``concentration_thresholds`` as ``freeze_above`` names."""
+    c1, c2, c3 = (float(c) for c in sediment["concentration_thresholds"])
+    return {"c1": c1, "c2": c2, "c3": c3}[sediment["freeze_above"]]
 
 
 def critical_shields_stress(theta_c: float, rho_grain: float, rho_water: float, gravity,
