@@ -56,6 +56,12 @@ materials:
   # 0.69 / 4.2 per s at 12.5 / 10 / 5 mm, theta = 0.4); with it that wave is gone and the
   # channel's bed holds 68 / 65 / 50 s instead of 58 / 36 / 4.5 s (docs/granular.md,
   # "What carries the wave"). The water's path: --set materials.sand.conveyed_path=flow.
+  # Every sediment particle with c > c1 belongs to the freezing rule's bed (freeze_above:
+  # c1): the grains at the corners of a lattice face (c = 0.50-0.51) otherwise slid off a
+  # submerged 25 deg bank under the multiphase pair, 2.0 dx in 60 s; with c1 0.41 dx, the
+  # 50 deg bank still failing (more slowly), the channel and the still-water bed unchanged
+  # (docs/granular.md, "The face grains of a bank"). The bed before: --set
+  # materials.sand.freeze_above=c2.
   # The paper's form: --set materials.sand.surface_transport=creep.
   # The scene before them: --set materials.sand.yield_pressure=effective
   #   --set materials.sand.surface_transport=creep --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
@@ -64,6 +70,7 @@ materials:
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
   #   --set numerics.bed_continuity=full --set materials.sand.conveyed_spreading=0
   #   --set materials.sand.static_test=magnitude --set materials.sand.conveyed_path=flow
+  #   --set materials.sand.freeze_above=c2
   #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
   #   --set inflow.0.regulation=none --set outflow.0.velocity=zero_gradient
   #   --set outflow.0.velocity_profile=depth_mean
@@ -76,7 +83,8 @@ materials:
          eta_max: 0.01, suspension_friction: 0.01, concentration_thresholds: [0.3, 0.6, 0.99],
          yield_pressure: bed_depth, freeze_flow_test: shields, density_rule: summation,
          density_relaxation_time: 1.0, skip_resting: true, surface_transport: bed_load,
-         conveyed_spreading: 16.0, static_test: bed_contact, conveyed_path: held_bed_tangent}
+         conveyed_spreading: 16.0, static_test: bed_contact, conveyed_path: held_bed_tangent,
+         freeze_above: c1}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
