@@ -9,28 +9,29 @@ the rough-wall log law over a bed at ``bed_level`` z_b [m],
 with the shear velocity u* [m/s] and the roughness k_s [m] (Nikuradse; e.g. Schlichting), in
 place of the velocity's u (its w is kept). A plug at the depth-mean velocity gives the first
 particle row above a bed the speed of the depth mean, so a stress (u_mean / u(dx / 2))^2
-times the uniform flow's at the start: 3.8 at dx = 5 mm in the 0.1 m channel, 2.2 at 12.5 mm.
+times the uniform flow's at the start (by the law: 3.8 at dx = 5 mm in the 0.1 m channel, 2.2
+at 12.5 mm).
 
 **The noise** comes in two forms, both seeded so that a run repeats:
 
 - ``white``: each particle's u and w offset by values drawn uniformly from [-A, A]. The draw
   differs from particle to particle, so its divergence is of order A / dx: the water is
-  compressed at the first step and sends an acoustic pulse of about rho_w c A through the
-  domain (pressure gradients of order c A / dx per unit density, finer dx harder).
+  compressed from the first step (an acoustic pressure of order rho_w c A, an estimate).
 - ``solenoidal``: the velocity of a random stream function psi, u = d psi / dz,
   w = -d psi / dx, a sum of the block's box modes
   psi = sum a_mn sin(n pi zeta) cos(2 pi m xi + phi_mn), xi = (x - x0) / W, zeta = (z - z0) / H
   over its bounding box [x0, z0, x1, z1] (W, H its width and height), with every wavelength
   W / m and 2 H / n at least ``wavelength`` [m]. The field is divergence-free, has no normal
   component at the box's top and bottom (w = 0 at z0 and z1), is periodic over W (a block that
-  spans a periodic domain stays periodic), and is the same field at every dx: it disorders a
-  lattice without the acoustic pulse. Its rms per component over the box is scaled to
-  A / sqrt(3), that of the white draw.
+  spans a periodic domain stays periodic), and is the same field at every dx. Its rms per
+  component over the box is scaled to A / sqrt(3), that of the white draw. Its SPH divergence
+  on the lattice, and against a bed at rest below it, is not zero: in the 5 mm channel the
+  held bed's load rose as fast as with the white draw (docs/granular.md, "The 5 mm channel's
+  start").
 """
 import numpy as np
 
 KARMAN = 0.41
-FORMS = ("white", "solenoidal")
 
 
 def rough_log_law(z, u_star: float, k_s: float):
