@@ -41,13 +41,10 @@ def t21_bed_set() -> list:
     return settings_of(SCENES / "t21_scour.yaml", ["materials.sand", "numerics"])
 
 
-def run_bank(angle: int, bed_set: str, tag: str, settings: list, end_time: float,
-             interval: float):
-    run = OUT / "bank_verdicts" / f"{angle}deg_{bed_set}{tag}"
+def run_bank(run, angle: int, settings: list, end_time: float, interval: float) -> None:
     run_case(f"{BANKS[angle]}.yaml", run, [f"output.end_time={end_time}",
                                            f"output.interval={interval}", *settings],
              water_block=1)
-    return run
 
 
 def measure(run, angle: int, bed_set: str) -> list:
@@ -90,7 +87,7 @@ def main(argv=None):
         settings = (t21_bed_set() if bed_set == "t21" else []) + args.extra
         run = OUT / "bank_verdicts" / f"{angle}deg_{bed_set}{args.tag}"
         if not args.measure_only:
-            run = run_bank(angle, bed_set, args.tag, settings, args.end_time, args.interval)
+            run_bank(run, angle, settings, args.end_time, args.interval)
         return measure(run, angle, bed_set)
 
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
@@ -113,7 +110,9 @@ def main(argv=None):
     right.set_ylabel("face angle [deg]")
     left.legend(fontsize=6)
     right.legend(fontsize=6)
-    fig.suptitle(f"submerged banks, dx = 10 mm, phi = 41 deg; scoursph {__version__}", fontsize=7)
+    fig.suptitle(f"submerged banks ({', '.join(BANKS[a] for a in args.banks)}.yaml), dx = 10 mm, "
+                 f"phi = 41 deg; t21: the sand and numerics of t21_scour.yaml; "
+                 f"scoursph {__version__}", fontsize=6)
     fig.tight_layout()
     fig.savefig(stem.with_suffix(".png"), dpi=150)
 
