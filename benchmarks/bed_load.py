@@ -231,8 +231,8 @@ def main(argv=None):
                              "table, for a run with --set")
     args = parser.parse_args(argv)
     if (args.extra or args.start != "plug") and not args.tag:
-        parser.error("--set and --start need a --tag, so that the probe's run does not overwrite the "
-                     "variant's")
+        parser.error("--set and --start need a --tag, so that the probe's run does not "
+                     "overwrite the variant's")
     rows = []
     for variant in args.variant:
         for theta in args.theta:
