@@ -53,20 +53,20 @@ def initial_columns(scene: Scene) -> dict:
     parts = []
     for block in scene.config["fluid"]:
         material = scene.materials[block["material"]]
-        indices = remove_indices(lattice_indices_in_polygon(shape_vertices(block), dx), taken)
+        vertices = shape_vertices(block)
+        indices = remove_indices(lattice_indices_in_polygon(vertices, dx), taken)
         taken = unique_indices([taken, indices])
         x = (indices[:, 0] + 0.5) * dx
         z = (indices[:, 1] + 0.5) * dx
         start = block.get("initial_pressure", "hydrostatic")
         if start == "hydrostatic" and len(z):
-            surface = block.get("surface_level", float(shape_vertices(block)[:, 1].max()))
+            surface = block.get("surface_level", float(vertices[:, 1].max()))
             pressure = material.density * g * np.maximum(surface - z, 0.0)
         elif start in RELEASED_FACES and len(z):
             pressure = _released_pressure(block, start, x, z, material.density, g)
         else:
             pressure = np.zeros_like(z)
         rho = material.density + pressure / c2
-        vertices = shape_vertices(block)
         u, w = start_velocity(block, x, z, (*vertices.min(axis=0), *vertices.max(axis=0)))
         parts.append(dict(
             x=x, z=z, u=u, w=w, rho=rho, mass=rho * dx * dx,

@@ -17,7 +17,7 @@ neither sum. In Eq. 3 any common normalisation of W (the paper's renormalised W^
 between numerator and denominator, so the plain Wendland kernel is used.
 
 Freezing (issue 5, point 5; see docs/granular.md): a bed particle (sediment, c_i > c2, or
-c_i > c3 with freeze_above: c3) is held at rest when it is unyielded in both senses
+c_i > c1 / c3 with freeze_above: c1 / c3) is held at rest when it is unyielded in both senses
   - by the flow: its uncapped Mohr-Coulomb viscosity exceeds eta_max, i.e. the stress that the
     capped law would carry, rho_g eta_max ||s||, is below the yield stress;
   - statically: the acceleration a_i that the force sweep computes for it (the reaction needed
