@@ -14,7 +14,8 @@ pressure less the hydrostatic pore pressure; with ``--yield-pressure bed_depth``
 the submerged weight itself (``sph.bed_depth``) and the SPH value only drives the motion.
 The targets (mobile-bed
 issue, section 1): surfaces within 0.1 dx, every sand row within 10 %, the water within 5 %.
-Writes results/verification/bed_at_rest.csv (the last snapshot of every run) and
+``--water-column``: the same tank with water in place of the sand (the free surface's own
+settling). Writes results/verification/bed_at_rest.csv (the last snapshot of every run) and
 bed_at_rest.png (the two surface shifts against time).
 """
 import argparse
@@ -33,7 +34,8 @@ import numpy as np
 import pandas as pd
 
 from scoursph.io import read_snapshot, snapshot_count
-from scoursph.post.bed_at_rest import rest_state
+from scoursph.post.bed_at_rest import (KIND_FLUID, PHASE_WATER, lattice_rows, rest_state,
+                                       row_means, water_volume)
 from scoursph.scene import load_scene
 from scoursph.sph.granular import yield_pressure_of
 
@@ -73,6 +75,29 @@ def run_case(dx, interface, freeze, pressure_term, yield_pressure, continuity, e
     return run, wall, settings
 
 
+def water_column(dx, end_time):
+    """The same tank with water in place of the sand (one water column 0.15 m deep): the shift
+    of its top row and of its surface by volume, in dx, at every snapshot."""
+    run = OUT / "bed_at_rest" / f"dx{dx * 1000:g}mm_water_column"
+    settings = [f"resolution.dx={dx}", f"output.end_time={end_time}", "output.interval=5",
+                "fluid.0.material=water"]
+    command = [sys.executable, "-m", "scoursph.cli", "run", str(SCENE), "--out", str(run),
+               "--threads", "1", "--quiet"] + [a for s in settings for a in ("--set", s)]
+    subprocess.run(command, check=True, env={**os.environ, "NUMBA_NUM_THREADS": "1"})
+    first = read_snapshot(run, 0)
+    rows = lattice_rows(first, PHASE_WATER, dx)
+    top0 = row_means(first, rows, ["z"])["z"][0]
+    volume0 = water_volume(first)
+    width = volume0 / (top0 + 0.5 * dx - first.z.values[first.kind.values == KIND_FLUID].min()
+                       + 0.5 * dx)
+    for k in range(1, snapshot_count(run)):
+        snapshot = read_snapshot(run, k)
+        top = row_means(snapshot, rows, ["z"])["z"][0]
+        print(f"water column, dx = {dx * 1000:g} mm, t = {float(snapshot.attrs['time']):5.1f} s: "
+              f"top row {(top - top0) / dx:+.3f} dx, surface by volume "
+              f"{(water_volume(snapshot) - volume0) / width / dx:+.4f} dx")
+
+
 def measure(run, dx, settings):
     """The rest state at every snapshot of a run: with the SPH pressure less the pore
     pressure, and with the pressure the model's Eq. 4 takes (last snapshot)."""
@@ -96,6 +121,9 @@ def row_of(case, states, eq4, wall):
             "water_surface_shift_dx": last.water_surface_shift / dx,
             "largest_sand_surface_shift_dx": max(abs(s.sand_surface_shift) for s in states) / dx,
             "largest_water_surface_shift_dx": max(abs(s.water_surface_shift) for s in states) / dx,
+            "water_volume_surface_shift_dx": last.water_volume_surface_shift / dx,
+            "largest_water_volume_surface_shift_dx":
+                max(abs(s.water_volume_surface_shift) for s in states) / dx,
             "top_row_effective_pressure_Pa": last.effective_pressure[0],
             "top_row_submerged_weight_Pa": last.submerged_weight[0],
             "largest_effective_pressure_error": effective.max(),
@@ -115,9 +143,13 @@ def plot(series, path):
         t = [s.time for s in states]
         line, = axes[0].plot(t, [s.sand_surface_shift / dx for s in states], label=name)
         axes[1].plot(t, [s.water_surface_shift / dx for s in states], color=line.get_color())
+        axes[1].plot(t, [s.water_volume_surface_shift / dx for s in states], ls="--",
+                     color=line.get_color())
     for ax, what in zip(axes, ("sand surface", "water surface")):
         ax.axhspan(-0.1, 0.1, color="0.9", label="target: within 0.1 dx")
         ax.set(xlabel="t [s]", ylabel=f"{what} shift [dx]", title=f"{what}, bed at rest")
+    axes[1].set_title("water surface: top row + dx/2 (solid), bed + volume / width (dashed)",
+                      fontsize=8)
     axes[0].legend(fontsize=6)
     fig.suptitle("sediment_bed_still_water.yaml: d50 1.8 mm sand (rho_b 1990 kg/m^3) under "
                  "0.1 m of still water; effective pressure = SPH p - pore p", fontsize=9)
@@ -143,7 +175,14 @@ def main():
                         help="suffix of the CSV and PNG names and, with --set, the run directories")
     parser.add_argument("--reuse", action="store_true",
                         help="measure a case's finished run directory instead of rerunning it")
+    parser.add_argument("--water-column", action="store_true",
+                        help="run the tank with water in place of the sand at each --dx and "
+                        "print its top row's shift and its surface by volume, nothing else")
     args = parser.parse_args()
+    if args.water_column:
+        for dx in args.dx:
+            water_column(dx, args.end_time)
+        return
     cases = list(itertools.product(args.dx, args.interface, args.freeze, args.pressure_term,
                                    args.yield_pressure, args.continuity))
     with ThreadPoolExecutor(args.jobs) as pool:

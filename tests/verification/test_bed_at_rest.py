@@ -42,9 +42,10 @@ def run_60s(tmp_path_factory, dx, *overrides):
 def check_surfaces(states, dx, limit_in_dx):
     sand = max(abs(s.sand_surface_shift) for s in states) / dx
     water = max(abs(s.water_surface_shift) for s in states) / dx
+    by_volume = max(abs(s.water_volume_surface_shift) for s in states) / dx
     print(f"dx = {dx * 1000:g} mm, 0-60 s: sand surface within {sand:.3f} dx, "
-          f"water surface within {water:.3f} dx")
-    return sand, water
+          f"water surface within {water:.3f} dx (top row), {by_volume:.4f} dx (by volume)")
+    return sand, water, by_volume
 
 
 @pytest.fixture(scope="module", params=["two_stage", "lagged_predictor"])
@@ -54,13 +55,21 @@ def default_bed(tmp_path_factory, request):
 
 
 def test_sand_surface_stays_within_a_tenth_of_a_particle(default_bed):
-    sand, water = check_surfaces(default_bed, 0.0125, 0.1)
+    sand, water, _ = check_surfaces(default_bed, 0.0125, 0.1)
     assert sand < 0.1                    # target 0.1 dx; measured 0.024 dx
     # the water surface: target 0.1 dx, measured 0.127 dx (the water column settles by
     # 1.6 mm over 60 s, most of it in the first 25 s); with the diffusion across the
     # interface of each particle's own rho_0 (own_reference) it rose by 2.4 dx in 45 s.
-    # A regression bound, not the target:
+    # A regression bound, not the target: the top row settles towards the second, as the
+    # same tank with water in place of the sand does (0.093 dx in 30 s; docs/granular.md)
     assert water < 0.2
+
+
+def test_water_surface_by_volume_stays_within_a_tenth_of_a_particle(default_bed):
+    """The water's surface as the bed surface plus its volume sum m / rho over the width: the
+    level its mass holds, which the top row's settling does not move."""
+    _, _, by_volume = check_surfaces(default_bed, 0.0125, 0.1)
+    assert by_volume < 0.1               # target 0.1 dx; measured 0.024 dx (it follows the sand surface)
 
 
 def test_every_bed_row_carries_its_submerged_weight_in_eq4(default_bed):

@@ -6,7 +6,10 @@ pressure p' = p - p_pore) equal to the submerged weight of the bed above each ro
 (rho_b - rho_w) |g| d at depth d below the bed surface. Rows are the lattice rows of the
 first snapshot (particles followed by their persistent id), so a row is the same set of
 particles at every time. Surfaces are a row's mean z plus dx/2 (a particle centre lies dx/2
-below the surface it bounds). The pore pressure here is hydrostatic below the measured water
+below the surface it bounds). The water's surface is also taken from its volume: the bed
+surface plus the water's volume sum_j m_j / rho_j over the tank's width, which a settling of
+the top row towards the second (a free-surface effect that a tank of water alone shows as
+well, docs/granular.md) does not move. The pore pressure here is hydrostatic below the measured water
 surface, which is what both pore-pressure rules of ``sph.pore_pressure`` give at rest.
 """
 from dataclasses import dataclass
@@ -22,6 +25,7 @@ class RestState:
     time: float
     sand_surface_shift: float        # top sand row's mean z, now - first snapshot
     water_surface_shift: float       # top water row's mean z, now - first snapshot
+    water_volume_surface_shift: float  # bed surface + water volume / width, now - first
     sand_depth: np.ndarray           # depth of each sand row below the bed surface, top first
     effective_pressure: np.ndarray   # row mean of p - rho_w |g| (eta - z)
     submerged_weight: np.ndarray     # (rho_b - rho_w) |g| depth
@@ -79,6 +83,12 @@ def row_means(snapshot, rows: dict, names) -> dict:
                    / count[filled]) for name in names}
 
 
+def water_volume(snapshot) -> float:
+    """sum m / rho over the water particles [m^3 per m of span]."""
+    water = (snapshot.phase.values == PHASE_WATER) & (snapshot.kind.values == KIND_FLUID)
+    return float((snapshot.mass.values[water] / snapshot.rho.values[water]).sum())
+
+
 def rest_state(first, snapshot, dx: float, rho_water: float, rho_bed: float,
                gravity: float, yield_pressure=None) -> RestState:
     """Departures from rest of ``snapshot`` against the ``first`` snapshot (module docstring).
@@ -98,12 +108,18 @@ def rest_state(first, snapshot, dx: float, rho_water: float, rho_bed: float,
     water_surface = water["z"][0] + 0.5 * dx
     sand_depth = bed_surface - sand["z"]
     water_depth = water_surface - water["z"]
+    # the tank's width from the first snapshot's water volume over its depth between the
+    # lattice's two surfaces
+    volume0 = water_volume(first)
+    width = volume0 / (water0[0] - sand0[0])
+    volume_shift = (water_volume(snapshot) - volume0) / width
     pore = rho_water * gravity * (water_surface - sand["z"])
     effective = sand["p"] - pore if yield_pressure is None else sand["yield_pressure"]
     return RestState(
         time=float(snapshot.attrs["time"]),
         sand_surface_shift=float(sand["z"][0] - sand0[0]),
         water_surface_shift=float(water["z"][0] - water0[0]),
+        water_volume_surface_shift=float(sand["z"][0] - sand0[0] + volume_shift),
         sand_depth=sand_depth, effective_pressure=effective,
         submerged_weight=(rho_bed - rho_water) * gravity * sand_depth,
         water_depth=water_depth, water_pressure=water["p"],
