@@ -10,7 +10,8 @@ gives the sediment mass carried downstream across the section [kg/m/s, net] by t
 that were free, conveyed or held over each snapshot interval
 (``scoursph.post.section_flux``), and as q* = q_s / sqrt((s - 1) g d50^3) of the grains'
 volume flux q_s = (1 - n) mass flux / rho_b (porosity n = 0.4, rho_b = 1990 kg/m^3, the
-scene's), for comparison with a bed-load law. Writes OUT.csv and OUT.png (the flux by state against time at each section).
+scene's), for comparison with a bed-load law; and for the particles that cross a section downstream, their height above the
+held bed and their depth under the top water particle [dx]. Writes OUT.csv and OUT.png (the flux by state against time at each section).
 """
 from __future__ import annotations
 
@@ -37,19 +38,50 @@ def shields_flux_number(mass_flux: float) -> float:
     return grains / np.sqrt((RHO_GRAIN / RHO_WATER - 1.0) * G * D50 ** 3)
 
 
+def crossing_heights(before, snapshot, x_section, dx):
+    """(height above the held bed, depth under the top water particle) [dx] of each sediment
+    particle that crossed x_section downstream since ``before``, read in ``snapshot`` within
+    dx of it in x (held: frozen >= 1)."""
+    after = sediment_columns(snapshot)
+    _, index_before, index_after = np.intersect1d(before["pid"], after["pid"],
+                                                  return_indices=True)
+    crossed = ((before["x"][index_before] < x_section)
+               & (after["x"][index_after] >= x_section))
+    x, z = snapshot.x.values, snapshot.z.values
+    fluid = snapshot.kind.values == 0
+    sediment = fluid & (snapshot.phase.values == 1)
+    held = sediment & (snapshot.frozen.values >= 1)
+    water = fluid & (snapshot.phase.values == 0)
+    rows = []
+    for pid in after["pid"][index_after][crossed]:
+        i = int(np.flatnonzero(snapshot.pid.values == pid)[0])
+        near = np.abs(x - x[i]) < dx
+        if (held & near).any() and (water & near).any():
+            rows.append(((z[i] - z[held & near].max()) / dx,
+                         (z[water & near].max() - z[i]) / dx))
+    return rows
+
+
 def fluxes(run, sections, window):
-    """Rows (run window, section, state, mass flux) of one run."""
+    """The net mass flux [kg/m/s] by window, section and state of one run, and the
+    crossings' heights (``crossing_heights``) by section."""
     times = snapshot_times(run)
+    first = read_snapshot(run, 0)
+    dx = float(first.attrs["dx"])
     edges = np.arange(0.0, times[-1] + 1e-9, window)
     carried = np.zeros((len(edges) - 1, len(sections), len(STATES)))
-    before = sediment_columns(read_snapshot(run, 0))
+    heights = {x_section: [] for x_section in sections}
+    before = sediment_columns(first)
     for k in range(1, len(times)):
-        after = sediment_columns(read_snapshot(run, k))
+        snapshot = read_snapshot(run, k)
+        after = sediment_columns(snapshot)
         slot = int(np.searchsorted(edges, 0.5 * (times[k - 1] + times[k])) - 1)
         if 0 <= slot < len(edges) - 1:
             carried[slot] += section_crossings(before, after, sections)
+        for x_section in sections:
+            heights[x_section] += crossing_heights(before, snapshot, x_section, dx)
         before = after
-    return edges, carried / window
+    return edges, carried / window, heights
 
 
 def main():
@@ -66,7 +98,14 @@ def main():
                              squeeze=False)
     for r, item in enumerate(args.runs):
         name, run = item.split("=", 1)
-        edges, flux = fluxes(run, args.sections, args.window)
+        edges, flux, heights = fluxes(run, args.sections, args.window)
+        for x_section, rows in heights.items():
+            if rows:
+                above, under = np.array(rows).T
+                print(f"{name}, x = {x_section:g} m: {len(rows)} crossings downstream; above "
+                      f"the held bed {np.median(above):.2f} dx (median), under the top water "
+                      f"particle {np.median(under):.2f} dx; {np.mean(under < 0.5):.0%} in the "
+                      f"top row, {np.mean(above < 1.5):.0%} within 1.5 dx of the bed")
         middle = 0.5 * (edges[1:] + edges[:-1])
         for s, x_section in enumerate(args.sections):
             for k, state in enumerate(STATES):

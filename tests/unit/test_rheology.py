@@ -491,3 +491,31 @@ def test_a_water_particle_in_the_bed_feels_its_buoyancy_with_the_multiphase_pres
         assert abs(a_z - buoyancy) < 0.03 * g
     else:
         assert abs(a_z) < 0.03 * g
+
+
+def test_only_a_bed_particle_that_rests_on_a_wall_or_held_sediment_may_be_held():
+    """freeze_support: below. A wall particle 0 under sediment 1, held sediment 1 under 2 (both
+    rest); a clump 3-4 in the water, 4 held above 3 and 3 free (neither rests on anything
+    lower than itself): 3 and 4 lose their hold and their wet surface, 1 and 2 keep them."""
+    from scoursph.sph.rheology import release_unsupported
+    from scoursph.sph.state import KIND_FLUID, KIND_WALL, PHASE_SEDIMENT
+
+    dx = 0.01
+    x = np.array([0.0, 0.0, 0.0, 0.05, 0.05])
+    z = np.array([0.0, dx, 2 * dx, 0.05, 0.05 + dx])
+    kind = np.array([KIND_WALL, KIND_FLUID, KIND_FLUID, KIND_FLUID, KIND_FLUID], np.int8)
+    phase = np.full(5, PHASE_SEDIMENT, np.int8)
+    conc = np.full(5, 0.5)
+    frozen = np.array([0, 1, 0, 0, 1], np.int8)
+    # each row: moving neighbours first, then walls (neighbours.build_neighbour_list)
+    neighbours = np.array([[0, 0], [2, 0], [1, 0], [4, 0], [3, 0]], np.int64)
+    moving_count = np.array([0, 1, 1, 1, 1], np.int64)
+    count = np.array([0, 2, 1, 1, 1], np.int64)
+    ids = np.arange(1, 5, dtype=np.uint32)
+    held = np.ones(5, np.int8)
+    wet = np.ones(5, np.int8)
+    released = release_unsupported(ids, x, z, kind, KIND_FLUID, phase, PHASE_SEDIMENT, conc,
+                                   0.3, frozen, neighbours, moving_count, count, 0.0, 0.0,
+                                   -1.0, 0.25 * dx, held, wet)
+    assert released == 2
+    assert held.tolist() == [1, 1, 1, 0, 0] and wet.tolist() == [1, 1, 1, 0, 0]

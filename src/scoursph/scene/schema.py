@@ -58,6 +58,12 @@ MATERIAL = {
                                         "c > c1 (where Eq. 6's suspension begins), c > c2 "
                                         "(where Eq. 6 begins to blend in Eq. 4) or c > c3 "
                                         "(where Eq. 6 is Eq. 4 alone)"},
+        "freeze_support": {"enum": ["none", "below"], "default": "none",
+                           "description": "below: freezing and bed load hold only a bed "
+                                          "particle that rests on a wall or on held "
+                                          "sediment lower than itself (a clump lifted into "
+                                          "the water sinks); none: any bed particle "
+                                          "(sph/rheology.py, release_unsupported)"},
         "freeze_flow_test": {"enum": ["strain_rate", "shields"], "default": "shields",
                              "description": "the flow half of the freezing rule: the capped "
                                             "Eq. 4 stress rho_g eta_max ||s|| below the yield "

@@ -70,6 +70,16 @@ class GranularPhase:
         self.pore = np.zeros(0)
         self.freeze = bool(prm["freeze_unyielded"])
         self.freeze_above = rheology.bed_concentration_threshold(prm)
+        # freeze_support: below holds only what rests on a wall or held sediment, lower along
+        # gravity by more than a quarter spacing; from the second evaluation on (the first
+        # has no held state to rest on)
+        self.freeze_support = prm["freeze_support"] == "below"
+        gravity = math.hypot(*scene.gravity)
+        self.down = ((scene.gravity[0] / gravity, scene.gravity[1] / gravity) if gravity > 0.0
+                     else (0.0, -1.0))
+        self.support_below = 0.25 * scene.dx
+        self.support_known = False
+        self.unsupported_count = 0
         self.static_limit = (rheology.submerged_gravity(scene.gravity, self.rho_g, rho_pore)
                              * self.sin_phi)
         # freeze_flow_test: shields reads the water's stress (rheology module docstring)
@@ -299,6 +309,13 @@ class GranularPhase:
         # (passed as three arguments: with numba 0.68 a parallel loop lost its writes to an
         # array unpacked from a tuple argument)
         release = (s.release_travel, self.release_travel, self.load_excess)
+        if self.freeze_support and self.support_known:
+            wet = self.wet_surface if self.flow_test == "shields" else held_by_flow
+            self.unsupported_count = rheology.release_unsupported(
+                model.moving_ids, s.x, s.z, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT,
+                s.conc, self.freeze_above, s.frozen, model.neighbours, model.moving_count,
+                model.count, model.period_x, *self.down, self.support_below, held_by_flow, wet)
+        self.support_known = True
         self.frozen_count = rheology.freeze_unyielded(
             n, s.kind, KIND_FLUID, s.phase, PHASE_SEDIMENT, s.conc, self.freeze_above,
             held_by_flow, s.ax, s.az, self.static_limit,
@@ -358,6 +375,8 @@ class GranularPhase:
             fields["bed_flow_stress_max_Pa"] = float(self.flow_stress[:s.n].max(initial=0.0))
         if self.bed_load:
             fields["n_conveyed"] = int(self.conveyed_count)
+        if self.freeze_support:
+            fields["n_unsupported"] = int(self.unsupported_count)
         return {**fields, "n_frozen": int(self.frozen_count),
                 "granular_nu_max_m2_s": float(s.live("nu")[sediment].max(initial=0.0))}
 

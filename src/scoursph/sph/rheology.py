@@ -199,6 +199,38 @@ def held_by_water_stress(n, ids, x, z, kind, moving_kind, phase, granular_phase,
             held[i] = 1 if flow_stress[i] <= critical_stress else 0
 
 
+@njit(parallel=True, cache=True)
+def release_unsupported(ids, x, z, kind, moving_kind, phase, granular_phase, conc, c_bed,
+                        frozen, neighbours, moving_count, count, period_x, down_x, down_z,
+                        below, held_by_flow, wet_surface):
+    """``materials.<sand>.freeze_support: below`` (not in the paper): a bed particle (sediment,
+    c > c_bed) among ``ids`` may be held or conveyed only if it rests on something, a wall
+    particle or a sediment particle held or conveyed at the last evaluation (frozen >= 1)
+    within its kernel and lower than itself along gravity, (x_j - x_i) . (down_x, down_z) >
+    below [m]. One that does not (a clump of sand lifted into the water, whose own Eq. 3 sum
+    exceeds c_bed) gets held_by_flow = 0 and wet_surface = 0: the freezing rule and the bed
+    load leave it free, and it moves by Eqs. 4-6 (it sinks). Returns the number released."""
+    released = 0
+    for a in prange(ids.size):
+        i = ids[a]
+        if not is_bed_particle(i, kind, moving_kind, phase, granular_phase, conc, c_bed):
+            continue
+        supported = False
+        for t in range(count[i]):
+            j = neighbours[i, t]
+            offset_x, offset_z = pair_offset(x, z, j, i, period_x)
+            if offset_x * down_x + offset_z * down_z <= below:
+                continue
+            if t >= moving_count[i] or (phase[j] == granular_phase and frozen[j] >= 1):
+                supported = True
+                break
+        if not supported:
+            held_by_flow[i] = 0
+            wet_surface[i] = 0
+            released += 1
+    return released
+
+
 @njit(inline="always", cache=True)
 def frictional_acceleration2(ax, az, normal_x, normal_z):
     """|a - min(a . n, 0) n|^2 [m^2/s^4]: the acceleration a that the hold must cancel, less its
