@@ -99,10 +99,10 @@ def main():
     for r, item in enumerate(args.runs):
         name, run = item.split("=", 1)
         edges, flux, heights = fluxes(run, args.sections, args.window)
-        for x_section, rows in heights.items():
-            if rows:
-                above, under = np.array(rows).T
-                print(f"{name}, x = {x_section:g} m: {len(rows)} crossings downstream; above "
+        for x_section, crossings in heights.items():
+            if crossings:
+                above, under = np.array(crossings).T
+                print(f"{name}, x = {x_section:g} m: {len(crossings)} crossings downstream; above "
                       f"the held bed {np.median(above):.2f} dx (median), under the top water "
                       f"particle {np.median(under):.2f} dx; {np.mean(under < 0.5):.0%} in the "
                       f"top row, {np.mean(above < 1.5):.0%} within 1.5 dx of the bed")

@@ -62,6 +62,12 @@ materials:
   # 50 deg bank still failing (more slowly), the channel and the still-water bed unchanged
   # (docs/granular.md, "The face grains of a bank"). The bed before: --set
   # materials.sand.freeze_above=c2.
+  # A bed particle is held or conveyed only where it rests on a wall or on held sediment
+  # below it (freeze_support: below): a clump of sand lifted into the water (c = 0.37 > c1)
+  # was otherwise held where it was, in the water; with it a clump released in still water
+  # sinks at 0.19-0.21 m/s (the grain's settling velocity 0.185 m/s), the banks, the channel
+  # and the still-water bed unchanged (docs/granular.md, "Sand lifted into the water"). The
+  # rule before: --set materials.sand.freeze_support=none.
   # The paper's form: --set materials.sand.surface_transport=creep.
   # The scene before them: --set materials.sand.yield_pressure=effective
   #   --set materials.sand.surface_transport=creep --set materials.sand.freeze_flow_test=strain_rate --set materials.sand.density_rule=continuity
@@ -70,7 +76,7 @@ materials:
   #   --set numerics.pressure_term=monaghan --set numerics.continuity=mass --set numerics.pair_contact=0
   #   --set numerics.bed_continuity=full --set materials.sand.conveyed_spreading=0
   #   --set materials.sand.static_test=magnitude --set materials.sand.conveyed_path=flow
-  #   --set materials.sand.freeze_above=c2
+  #   --set materials.sand.freeze_above=c2 --set materials.sand.freeze_support=none
   #   --set numerics.wall_roughness=0 --set numerics.bed_roughness=0 --set "gravity=[0.0, -9.81]"
   #   --set inflow.0.regulation=none --set outflow.0.velocity=zero_gradient
   #   --set outflow.0.velocity_profile=depth_mean
@@ -84,7 +90,7 @@ materials:
          yield_pressure: bed_depth, freeze_flow_test: shields, density_rule: summation,
          density_relaxation_time: 1.0, skip_resting: true, surface_transport: bed_load,
          conveyed_spreading: 16.0, static_test: bed_contact, conveyed_path: held_bed_tangent,
-         freeze_above: c1}
+         freeze_above: c1, freeze_support: below}
 fluid:
   # chosen initial water state (not given): the discharge q everywhere, so that inflow and
   # outflow balance from the start: over the crest h_c at U_c, over the bed h2 at
