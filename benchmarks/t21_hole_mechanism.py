@@ -2,8 +2,9 @@
 or held, across sections of the bed, per time window (docs/t21_scour.md).
 
     scoursph run config/scenes/t21_scour.yaml --out RUN --set 'output.fields=[frozen]' ...
-    python benchmarks/t21_hole_mechanism.py NAME=RUN [NAME=RUN ...] [--sections 0.05 0.1 0.2 0.3]
-        [--window 5] [--out results/verification/t21_hole_mechanism]
+    python benchmarks/t21_hole_mechanism.py NAME=RUN [NAME=RUN ...]
+        [--sections 0.05 0.1 0.2 0.3] [--window 5]
+        [--out results/verification/t21_hole_mechanism]
 
 A run must have written ``frozen`` in its snapshots. For each run, window and section it
 gives the sediment mass carried downstream across the section [kg/m/s, net] by the particles

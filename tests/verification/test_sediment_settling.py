@@ -20,7 +20,8 @@ from scoursph.scene import settings_of
 from ..conftest import SCENES, run_scene_file
 
 SETTLING_VELOCITY = 0.185      # m/s, Ferguson & Church (2004) for the paper's sand
-START = {"interior": "[0.1375, 0.2875, 0.1625, 0.3125]", "surface": "[0.1375, 0.425, 0.1625, 0.45]"}
+START = {"interior": "[0.1375, 0.2875, 0.1625, 0.3125]",     # 0.15 m under the surface
+         "surface": "[0.1375, 0.425, 0.1625, 0.45]"}          # the top two water rows
 
 
 def clump_heights(out):
@@ -46,7 +47,8 @@ def test_a_clump_released_in_the_water_sinks_with_freeze_support_below(tmp_path,
     heights = run_clump(tmp_path, start, "below", 2.0)
     z0 = heights[0, 1]
     passed = heights[heights[:, 1] < 0.1]
-    assert passed.size, f"the clump did not reach z = 0.1 m in 2 s (lowest {heights[:, 1].min():.3f} m)"
+    assert passed.size, ("the clump did not reach z = 0.1 m in 2 s "
+                         f"(lowest {heights[:, 1].min():.3f} m)")
     speed = (z0 - 0.1) / passed[0, 0]
     print(f"{start}: from z = {z0:.3f} m to 0.1 m in {passed[0, 0]:.2f} s, {speed:.3f} m/s "
           f"({speed / SETTLING_VELOCITY:.2f} w_s)")

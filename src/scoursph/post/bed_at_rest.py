@@ -9,8 +9,9 @@ particles at every time. Surfaces are a row's mean z plus dx/2 (a particle centr
 below the surface it bounds). The water's surface is also taken from its volume: the bed
 surface plus the water's volume sum_j m_j / rho_j over the tank's width, which a settling of
 the top row towards the second (a free-surface effect that a tank of water alone shows as
-well, docs/granular.md) does not move. The pore pressure here is hydrostatic below the measured water
-surface, which is what both pore-pressure rules of ``sph.pore_pressure`` give at rest.
+well, docs/granular.md) does not move. The pore pressure here is hydrostatic below the
+measured water surface, which is what both pore-pressure rules of ``sph.pore_pressure`` give
+at rest.
 """
 from dataclasses import dataclass
 

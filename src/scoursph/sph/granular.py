@@ -14,7 +14,9 @@ model's evaluation (``rheology`` holds the compiled sweeps and the equations):
     viscosity:      Eq. 6 blend of the viscosity found (molecular + eddy, set by the
                     turbulence component if any) with Eqs. 4 and 5
     after_forces:   freeze unyielded bed particles (the flow half from the strain rate, or
-                    from the water's stress against the critical Shields stress); with
+                    from the water's stress against the critical Shields stress; with
+                    freeze_support below, only those that rest on a wall or held sediment,
+                    ``rheology.release_unsupported``); with
                     surface_transport bed_load, convey the released surface layer
                     (``bed_load``), whose positions ``advance`` then moves
 """

@@ -206,10 +206,11 @@ def release_unsupported(ids, x, z, kind, moving_kind, phase, granular_phase, con
     """``materials.<sand>.freeze_support: below`` (not in the paper): a bed particle (sediment,
     c > c_bed) among ``ids`` may be held or conveyed only if it rests on something, a wall
     particle or a sediment particle held or conveyed at the last evaluation (frozen >= 1)
-    within its kernel and lower than itself along gravity, (x_j - x_i) . (down_x, down_z) >
-    below [m]. One that does not (a clump of sand lifted into the water, whose own Eq. 3 sum
-    exceeds c_bed) gets held_by_flow = 0 and wet_surface = 0: the freezing rule and the bed
-    load leave it free, and it moves by Eqs. 4-6 (it sinks). Returns the number released."""
+    among its neighbours (the list's reach: 2h and its skin) and lower than itself along
+    gravity, (x_j - x_i) . (down_x, down_z) > below [m]. One that does not (a clump of sand
+    lifted into the water, whose own Eq. 3 sum exceeds c_bed) gets held_by_flow = 0 and
+    wet_surface = 0: the freezing rule and the bed load leave it free, and it moves by
+    Eqs. 4-6 (it sinks). Returns the number released."""
     released = 0
     for a in prange(ids.size):
         i = ids[a]
