@@ -35,7 +35,7 @@ import pandas as pd
 
 from scoursph.io import read_snapshot, snapshot_count
 from scoursph.post.bed_at_rest import (KIND_FLUID, PHASE_WATER, lattice_rows, rest_state,
-                                       row_means, water_volume)
+                                       row_means, volume_depth_change)
 from scoursph.scene import load_scene
 from scoursph.sph.granular import yield_pressure_of
 
@@ -87,15 +87,13 @@ def water_column(dx, end_time):
     first = read_snapshot(run, 0)
     rows = lattice_rows(first, PHASE_WATER, dx)
     top0 = row_means(first, rows, ["z"])["z"][0]
-    volume0 = water_volume(first)
-    width = volume0 / (top0 + 0.5 * dx - first.z.values[first.kind.values == KIND_FLUID].min()
-                       + 0.5 * dx)
+    depth0 = top0 + dx - first.z.values[first.kind.values == KIND_FLUID].min()
     for k in range(1, snapshot_count(run)):
         snapshot = read_snapshot(run, k)
         top = row_means(snapshot, rows, ["z"])["z"][0]
         print(f"water column, dx = {dx * 1000:g} mm, t = {float(snapshot.attrs['time']):5.1f} s: "
               f"top row {(top - top0) / dx:+.3f} dx, surface by volume "
-              f"{(water_volume(snapshot) - volume0) / width / dx:+.4f} dx")
+              f"{volume_depth_change(first, snapshot, depth0) / dx:+.4f} dx")
 
 
 def measure(run, dx, settings):

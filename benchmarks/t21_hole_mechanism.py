@@ -39,27 +39,23 @@ def shields_flux_number(mass_flux: float) -> float:
     return grains / np.sqrt((RHO_GRAIN / RHO_WATER - 1.0) * G * D50 ** 3)
 
 
-def crossing_heights(before, snapshot, x_section, dx):
+def crossing_heights(before, after, snapshot, x_section, dx):
     """(height above the held bed, depth under the top water particle) [dx] of each sediment
-    particle that crossed x_section downstream since ``before``, read in ``snapshot`` within
-    dx of it in x (held: frozen >= 1)."""
-    after = sediment_columns(snapshot)
+    particle that crossed x_section downstream between the ``sediment_columns`` ``before``
+    and ``after`` (those of ``snapshot``), against the held sediment and the water of
+    ``snapshot`` within dx of it in x (held: frozen >= 1)."""
     _, index_before, index_after = np.intersect1d(before["pid"], after["pid"],
                                                   return_indices=True)
-    crossed = ((before["x"][index_before] < x_section)
-               & (after["x"][index_after] >= x_section))
-    x, z = snapshot.x.values, snapshot.z.values
-    fluid = snapshot.kind.values == 0
-    sediment = fluid & (snapshot.phase.values == 1)
-    held = sediment & (snapshot.frozen.values >= 1)
-    water = fluid & (snapshot.phase.values == 0)
+    crossed = index_after[(before["x"][index_before] < x_section)
+                          & (after["x"][index_after] >= x_section)]
+    held_x, held_z = (after[name][after["frozen"] >= 1] for name in ("x", "z"))
+    water = (snapshot.kind.values == 0) & (snapshot.phase.values == 0)
+    water_x, water_z = snapshot.x.values[water], snapshot.z.values[water]
     rows = []
-    for pid in after["pid"][index_after][crossed]:
-        i = int(np.flatnonzero(snapshot.pid.values == pid)[0])
-        near = np.abs(x - x[i]) < dx
-        if (held & near).any() and (water & near).any():
-            rows.append(((z[i] - z[held & near].max()) / dx,
-                         (z[water & near].max() - z[i]) / dx))
+    for x, z in zip(after["x"][crossed], after["z"][crossed]):
+        bed, above = np.abs(held_x - x) < dx, np.abs(water_x - x) < dx
+        if bed.any() and above.any():
+            rows.append(((z - held_z[bed].max()) / dx, (water_z[above].max() - z) / dx))
     return rows
 
 
@@ -80,7 +76,7 @@ def fluxes(run, sections, window):
         if 0 <= slot < len(edges) - 1:
             carried[slot] += section_crossings(before, after, sections)
         for x_section in sections:
-            heights[x_section] += crossing_heights(before, snapshot, x_section, dx)
+            heights[x_section] += crossing_heights(before, after, snapshot, x_section, dx)
         before = after
     return edges, carried / window, heights
 

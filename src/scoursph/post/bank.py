@@ -8,12 +8,15 @@ largest displacement exceeds 1 dx, at least 15 particles moved beyond 0.5 dx and
 """
 import numpy as np
 
+from ..sph.state import KIND_FLUID, PHASE_SEDIMENT
 
-def sediment_by_pid(snapshot) -> dict:
-    """x, z, p, mass, pid [m, m, Pa, kg/m, -] of the sediment particles, ordered by pid."""
-    keep = (snapshot.phase.values == 1) & (snapshot.kind.values == 0)
+
+def sediment_by_pid(snapshot, names=("x", "z", "p", "mass", "pid")) -> dict:
+    """The snapshot's columns ``names`` (by default x, z, p, mass, pid [m, m, Pa, kg/m, -]) of
+    the moving sediment particles, ordered by pid."""
+    keep = (snapshot.phase.values == PHASE_SEDIMENT) & (snapshot.kind.values == KIND_FLUID)
     order = np.argsort(snapshot.pid.values[keep])
-    return {name: snapshot[name].values[keep][order] for name in ("x", "z", "p", "mass", "pid")}
+    return {name: snapshot[name].values[keep][order] for name in names}
 
 
 def displacement(first, last) -> np.ndarray:

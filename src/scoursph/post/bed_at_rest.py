@@ -90,6 +90,13 @@ def water_volume(snapshot) -> float:
     return float((snapshot.mass.values[water] / snapshot.rho.values[water]).sum())
 
 
+def volume_depth_change(first, snapshot, depth0: float) -> float:
+    """How far the water's volume sum m / rho has raised its surface since ``first`` [m], for
+    a layer that was depth0 [m] deep there: (V / V_0 - 1) depth0 (the tank's width is
+    V_0 / depth0)."""
+    return (water_volume(snapshot) / water_volume(first) - 1.0) * depth0
+
+
 def rest_state(first, snapshot, dx: float, rho_water: float, rho_bed: float,
                gravity: float, yield_pressure=None) -> RestState:
     """Departures from rest of ``snapshot`` against the ``first`` snapshot (module docstring).
@@ -109,11 +116,7 @@ def rest_state(first, snapshot, dx: float, rho_water: float, rho_bed: float,
     water_surface = water["z"][0] + 0.5 * dx
     sand_depth = bed_surface - sand["z"]
     water_depth = water_surface - water["z"]
-    # the tank's width from the first snapshot's water volume over its depth between the
-    # lattice's two surfaces
-    volume0 = water_volume(first)
-    width = volume0 / (water0[0] - sand0[0])
-    volume_shift = (water_volume(snapshot) - volume0) / width
+    volume_shift = volume_depth_change(first, snapshot, water0[0] - sand0[0])
     pore = rho_water * gravity * (water_surface - sand["z"])
     effective = sand["p"] - pore if yield_pressure is None else sand["yield_pressure"]
     return RestState(

@@ -13,16 +13,17 @@ from __future__ import annotations
 
 import numpy as np
 
-PHASE_SEDIMENT, KIND_FLUID = 1, 0
+from ..sph.bed_load import CONVEYED
+from .bank import sediment_by_pid
+
 STATES = ("free", "conveyed", "held")
-FREE, HELD, CONVEYED = 0, 1, 2
+FREE = 0                       # the value of ``frozen`` of a particle moving by Eqs. 4-6
 
 
 def sediment_columns(snapshot) -> dict:
-    """{pid: (x [m], mass [kg/m], frozen)} of the moving sediment particles of a snapshot."""
-    keep = (snapshot.phase.values == PHASE_SEDIMENT) & (snapshot.kind.values == KIND_FLUID)
-    return {"pid": snapshot.pid.values[keep], "x": snapshot.x.values[keep],
-            "mass": snapshot.mass.values[keep], "frozen": snapshot.frozen.values[keep]}
+    """pid, x [m], z [m], mass [kg/m] and frozen of the moving sediment particles of a
+    snapshot, ordered by pid (``bank.sediment_by_pid``)."""
+    return sediment_by_pid(snapshot, ("pid", "x", "z", "mass", "frozen"))
 
 
 def crossing_state(frozen_before: np.ndarray, frozen_after: np.ndarray) -> np.ndarray:
@@ -37,7 +38,7 @@ def section_crossings(before: dict, after: dict, sections) -> np.ndarray:
     snapshots' ``sediment_columns``, by state: array (len(sections), len(STATES)). Particles
     present in only one of them (removed at the outlet) are left out."""
     _, index_before, index_after = np.intersect1d(before["pid"], after["pid"],
-                                                       return_indices=True)
+                                                  return_indices=True)
     x0, x1 = before["x"][index_before], after["x"][index_after]
     mass = after["mass"][index_after]
     state = crossing_state(before["frozen"][index_before], after["frozen"][index_after])

@@ -8,7 +8,8 @@ from scoursph.post.section_flux import STATES, crossing_state, section_crossings
 def snapshot(x, frozen, phase=None, pid=None):
     count = len(x)
     return xr.Dataset({
-        "x": ("particle", np.asarray(x, float)), "mass": ("particle", np.full(count, 2.0)),
+        "x": ("particle", np.asarray(x, float)), "z": ("particle", np.zeros(count)),
+        "mass": ("particle", np.full(count, 2.0)),
         "frozen": ("particle", np.asarray(frozen, np.int8)),
         "phase": ("particle", np.ones(count, np.int8) if phase is None else np.asarray(phase)),
         "kind": ("particle", np.zeros(count, np.int8)),
